@@ -111,6 +111,81 @@ shism_test(default_scene
   history ${CMAKE_SOURCE_DIR}/prm/default.prm --min-steps 400
   --max-energy-error 1e-3 --max-hourglass-fraction 0.01)
 
+# Contact (prm/contact; numbers in doc/verification.md). Every iterative-
+# projection check also asserts, from history.csv, that the largest
+# penetration after the iteration stays below the tolerance at every step.
+set(CONTACT ${CMAKE_SOURCE_DIR}/prm/contact)
+set(CHECK_CONTACT ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contact.py
+    --shism $<TARGET_FILE:shism>)
+function(contact_test name)
+  add_test(NAME ${name} COMMAND ${CHECK_CONTACT} ${ARGN}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+endfunction()
+
+# Two bars colliding: pressure rho c v / 2 within 2 %, momentum to 1e-12,
+# velocities exchanged within 2 %, at the finest of 4 levels; contact time
+# 2 L / c within one step (iterative projection). The penalty spring's
+# compliance delays the separation by about two steps at the stability
+# bound (doc/contact.md): its bound is three steps.
+set(BARS --speed 0.01 --area 0.125 --pressure 0.005 --pressure-tol 0.02
+    --duration 2 --momentum-tol 1e-12 --exchange-tol 0.02 --levels 4)
+contact_test(contact_bars_iterative_projection
+  bars ${CONTACT}/bars-colliding.prm ${BARS} --duration-steps 1 --iterative)
+contact_test(contact_bars_penalty
+  bars ${CONTACT}/bars-colliding-penalty.prm ${BARS} --duration-steps 3)
+# in 3D (bilinear master faces), matching faces and unlike faces with
+# hanging nodes (their level jump reflects part of the step wave, so the
+# contact time is reported, not bounded: doc/verification.md)
+foreach(scene bars-colliding-3d bars-colliding-3d-hanging)
+  contact_test(contact_${scene}
+    bars ${CONTACT}/${scene}.prm --speed 0.01 --area 0.015625 --pressure 0.005
+    --pressure-tol 0.02 --duration 2 --momentum-tol 1e-12 --exchange-tol 0.02
+    --levels 3 --iterative)
+endforeach()
+shism_test(contact_bars_3d_mpi
+  mpi ${CONTACT}/bars-colliding-3d-hanging.prm --ranks 2 --rel-tol 1e-10)
+shism_test(contact_bars_mpi
+  mpi ${CONTACT}/bars-colliding.prm --ranks 2 --rel-tol 1e-10)
+shism_test(contact_bars_penalty_mpi
+  mpi ${CONTACT}/bars-colliding-penalty.prm --ranks 2 --rel-tol 1e-10)
+
+# A penalty stiffness requested 3500 times the stability bound: clipped,
+# reported, stable
+contact_test(contact_penalty_clipped
+  penalty-clip ${CONTACT}/bars-colliding-stiff-penalty.prm --min-ratio 1000
+  --max-energy-error 1e-12)
+
+# Coulomb friction: deceleration mu_k g_eff and friction dissipation =
+# kinetic-energy loss within 1 %; below mu_s the block sticks (sliding
+# < 1e-6 of its elastic displacement) and moves with the plane
+contact_test(contact_block_sliding
+  sliding ${CONTACT}/block-sliding.prm --mass 0.5 --deceleration 0.6
+  --after 0.15 --tol 0.01)
+contact_test(contact_block_sticking
+  stick ${CONTACT}/block-sticking.prm --scale 2.5e-5 --velocity 0.1
+  --velocity-tol 0.05)
+
+# Hertz, sphere (axisymmetric) and cylinder (plane strain) on a half-space:
+# half-width and peak pressure within 5 % at the finest of three levels,
+# each level changing them less than the one before
+foreach(shape sphere cylinder)
+  if(shape STREQUAL "sphere")
+    set(geometry axisymmetric)
+  else()
+    set(geometry plane)
+  endif()
+  contact_test(contact_hertz_${shape}
+    hertz ${CMAKE_CURRENT_SOURCE_DIR}/prm/hertz-${shape}-level-0.prm
+    ${CONTACT}/hertz-${shape}.prm ${CMAKE_CURRENT_SOURCE_DIR}/prm/hertz-${shape}-level-2.prm
+    --geometry ${geometry} --radius 1 --e-star 7.5e6 --tol 0.05)
+endforeach()
+
+# Taylor bar on a deformable (mirror-image) anvil through contact: final
+# length within 1 % of the rigid-wall run at the same resolution
+contact_test(contact_taylor_bar_anvil
+  compare-extent ${CONTACT}/taylor-bar-anvil.prm
+  ${CMAKE_CURRENT_SOURCE_DIR}/prm/taylor-bar-level-2.prm --body rod --axis 1 --tol 0.01)
+
 # An unstable run stops with a diagnostic and keeps the last good state
 shism_test(unstable_run_stops
   failure ${CMAKE_CURRENT_SOURCE_DIR}/prm/crushed-block.prm

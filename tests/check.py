@@ -213,7 +213,8 @@ def parameters(args):
     with open("all-parameters.prm", "w") as f:
         f.write(text)
     for needle in ("subsection Body body", "set Young's modulus", "Pa; > 0",
-                   "set Local refinement"):
+                   "set Local refinement", "subsection Contact pair",
+                   "set Penalty stiffness"):
         if needle not in text:
             fail(f"'{needle}' missing from --print-parameters")
     run([args.shism, "--validate", "all-parameters.prm"])

@@ -23,7 +23,8 @@ namespace shism
   template <int dim>
   void
   Scene<dim>::declare_parameters(ParameterHandler &              prm,
-                                 const std::vector<std::string> &body_names)
+                                 const std::vector<std::string> &body_names,
+                                 const std::vector<std::string> &contact_names)
   {
     prm.enter_subsection("Time");
     prm.declare_entry("End time", "1", Patterns::Double(0.), "End time, s.");
@@ -161,6 +162,12 @@ namespace shism
         LagrangianBody<dim>::declare_parameters(prm);
         prm.leave_subsection();
       }
+    for (const auto &name : contact_names)
+      {
+        prm.enter_subsection(SceneFile::contact_section(name));
+        ContactPair<dim>::declare_parameters(prm);
+        prm.leave_subsection();
+      }
   }
 
   template <int dim>
@@ -224,6 +231,17 @@ namespace shism
           geometry,
           prm,
           ParameterContext{scene.file, SceneFile::body_section(name)},
+          communicator));
+        prm.leave_subsection();
+      }
+    for (const auto &name : scene.contact_names)
+      {
+        prm.enter_subsection(SceneFile::contact_section(name));
+        contacts.push_back(std::make_unique<ContactPair<dim>>(
+          name,
+          geometry,
+          prm,
+          ParameterContext{scene.file, SceneFile::contact_section(name)},
           communicator));
         prm.leave_subsection();
       }
@@ -323,6 +341,8 @@ namespace shism
               << " MPI ranks)\nactive modules:\n";
     for (const auto &line : lines)
       std::cout << "  " << line << '\n';
+    for (const auto &contact : contacts)
+      std::cout << "  " << contact->description() << '\n';
     std::cout << "  explicit central difference (velocity Verlet), CFL = " << cfl
               << '\n';
     if (error_field != "none")
@@ -355,6 +375,11 @@ namespace shism
       TimerOutput::Scope scope(timer, "setup - mesh, dofs, offline data");
       for (auto &body : bodies)
         body->setup(extra_refinement);
+      for (auto &contact : contacts)
+        {
+          contact->setup(bodies);
+          contact->open_history(output_directory);
+        }
     }
     RunResult result;
     for (const auto &body : bodies)
@@ -375,7 +400,7 @@ namespace shism
     double             energy_scale =
       std::abs(initial.kinetic) + std::abs(initial.internal);
     HistoryWriter history(output_directory + "/history.csv", root);
-    history.write(0, 0., 0., initial, 0., 0.);
+    history.write(0, 0., 0., initial, 0., 0., 0.);
 
     unsigned int output_counter = 0;
     {
@@ -411,8 +436,25 @@ namespace shism
                 Utilities::to_string(min_dt) + " s");
             {
               const auto step_start = std::chrono::steady_clock::now();
-              for (auto &body : bodies)
-                body->advance(t, dt, timer);
+              try
+                {
+                  for (auto &body : bodies)
+                    body->begin_step(t, dt, timer);
+                  if (!contacts.empty())
+                    {
+                      TimerOutput::Scope scope(timer, "step - contact");
+                      for (auto &contact : contacts)
+                        contact->enforce(t, dt, dt / stable);
+                    }
+                  for (auto &body : bodies)
+                    body->end_step(t, dt, timer);
+                }
+              catch (const SimulationFailure &)
+                {
+                  for (auto &body : bodies)
+                    body->restore_last_good();
+                  throw;
+                }
               step_seconds += seconds_since(step_start);
             }
             t += dt;
@@ -433,7 +475,15 @@ namespace shism
                 const double mass_error =
                   initial.mass > 0. ? (l.mass - initial.mass) / initial.mass :
                                       0.;
-                history.write(step, t, dt, l, energy_error, mass_error);
+                double penetration_ratio = 0.;
+                for (auto &contact : contacts)
+                  {
+                    contact->write_history(step, t);
+                    penetration_ratio =
+                      std::max(penetration_ratio, contact->penetration_ratio());
+                  }
+                history.write(step, t, dt, l, energy_error, mass_error,
+                              penetration_ratio);
                 largest_drift = std::max(largest_drift,
                                          std::abs(l.balance() - initial.balance()));
                 if (!std::isfinite(energy_error) ||
@@ -513,6 +563,20 @@ namespace shism
         const std::string failure = body->failure_summary();
         if (!failure.empty())
           post << failure << '\n';
+        if (!contacts.empty())
+          {
+            const EnergyLedger l = body->ledger();
+            post << "velocity of " << body->name() << " =";
+            for (unsigned int d = 0; d < dim; ++d)
+              post << ' ' << l.momentum[d] / l.mass;
+            post << " m/s\n";
+          }
+      }
+    for (const auto &contact : contacts)
+      {
+        post << contact->summary() << '\n';
+        contact->write_pressure_profile(output_directory + "/contact-" +
+                                        contact->name() + "-pressure.csv");
       }
     for (const double threshold : front_thresholds)
       {

@@ -4,6 +4,7 @@
 #include <shism/base/scene.h>
 #include <shism/base/scene_file.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -27,6 +28,12 @@ namespace shism
                         dealii::Patterns::List(dealii::Patterns::Anything(), 1),
                         "Names of the Lagrangian bodies, comma separated; each "
                         "has a subsection 'Body <name>'.");
+      prm.declare_entry("Contact pairs",
+                        "",
+                        dealii::Patterns::List(dealii::Patterns::Anything()),
+                        "Names of the contact pairs, comma separated; each has "
+                        "a subsection 'Contact <name>'. Empty = bodies do not "
+                        "interact.");
     }
 
     /// Subsection path -> declared entries, read from the printed parameters.
@@ -112,8 +119,15 @@ namespace shism
     if (file.empty())
       {
         geometry   = Geometry::plane_strain;
-        body_names = {"body"};
+        body_names    = {"body"};
+        contact_names = {"pair"};
         declare_all();
+        // a complete example pair, so that the printed set parses again
+        prm.set("Contact pairs", "pair");
+        prm.enter_subsection(contact_section("pair"));
+        prm.set("Slave body", "body");
+        prm.set("Slave boundary ids", "0");
+        prm.leave_subsection();
         return;
       }
     if (!std::ifstream(file))
@@ -136,13 +150,20 @@ namespace shism
       geometry = parse_geometry(first.get("Geometry"));
       body_names =
         dealii::Utilities::split_string_list(first.get("Bodies"), ',');
-      for (const auto &name : body_names)
-        if (name.empty() || name.find_first_of("/ \t") != std::string::npos)
-          throw InputError::for_entry(file,
-                                      "",
-                                      "Bodies",
-                                      "'" + name + "' is not a body name",
-                                      "names without blanks or '/'");
+      contact_names =
+        dealii::Utilities::split_string_list(first.get("Contact pairs"), ',');
+      for (const auto &[entry, names] :
+           {std::make_pair("Bodies", body_names),
+            std::make_pair("Contact pairs", contact_names)})
+        for (const auto &name : names)
+          if (name.empty() || name.find_first_of("/ \t") != std::string::npos ||
+              std::count(names.begin(), names.end(), name) > 1)
+            throw InputError::for_entry(file,
+                                        "",
+                                        entry,
+                                        "'" + name + "' is not a name or "
+                                        "appears twice",
+                                        "distinct names without blanks or '/'");
     }
     declare_all();
     parse_with_clear_errors();
@@ -153,9 +174,9 @@ namespace shism
   {
     declare_top_level(prm);
     if (geometry == Geometry::three_d)
-      Scene<3>::declare_parameters(prm, body_names);
+      Scene<3>::declare_parameters(prm, body_names, contact_names);
     else
-      Scene<2>::declare_parameters(prm, body_names);
+      Scene<2>::declare_parameters(prm, body_names, contact_names);
   }
 
   void

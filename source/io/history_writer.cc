@@ -10,8 +10,8 @@ namespace shism
       return;
     out.open(filename);
     out << "step,time,dt,kinetic,internal,hourglass,viscous,damping,"
-           "external_work,energy_error,momentum_x,momentum_y,momentum_z,mass,"
-           "mass_error\n";
+           "external_work,contact_work,energy_error,momentum_x,momentum_y,"
+           "momentum_z,mass,mass_error,penetration_ratio\n";
   }
 
   void
@@ -20,15 +20,17 @@ namespace shism
                        const double        dt,
                        const EnergyLedger &l,
                        const double        energy_error,
-                       const double        mass_error)
+                       const double        mass_error,
+                       const double        penetration_ratio)
   {
     if (!out.is_open())
       return;
     out << step << std::setprecision(12) << std::scientific << ',' << time << ','
         << dt << ',' << l.kinetic << ',' << l.internal << ',' << l.hourglass
         << ',' << l.viscous << ',' << l.damping << ',' << l.external_work << ','
-        << energy_error << ',' << l.momentum[0] << ',' << l.momentum[1] << ','
-        << l.momentum[2] << ',' << l.mass << ',' << mass_error << '\n';
+        << l.contact_work << ',' << energy_error << ',' << l.momentum[0] << ',' << l.momentum[1] << ','
+        << l.momentum[2] << ',' << l.mass << ',' << mass_error << ','
+        << penetration_ratio << '\n';
     out.unsetf(std::ios::floatfield);
   }
 

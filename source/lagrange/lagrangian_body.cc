@@ -446,11 +446,14 @@ namespace shism
               }
           }
       kick(0., 0.); // applies the boundary conditions at t = 0
+      drift_velocity = velocity;
+      contact_velocity_change.reinit(velocity);
     }
 
     // initial forces and time step; the rate of deformation of the initial
     // velocity enters the viscous part of the first stable step
-    hourglass_work = viscous_work = damping_work = external_work = 0.;
+    hourglass_work = viscous_work = damping_work = external_work =
+      contact_work = 0.;
     if (axisymmetric)
       {
         compute_kinematics<true>(0.);
@@ -526,7 +529,9 @@ namespace shism
 
   template <int dim>
   void
-  LagrangianBody<dim>::book_compatible_energy(const double h)
+  LagrangianBody<dim>::book_corner_work(const double      h,
+                                        const VectorType &v_before,
+                                        const VectorType &v_after)
   {
     // The work of each cell's corner forces on its nodes over the kick,
     // with the kick's mean nodal velocity, is the cell's energy change
@@ -536,8 +541,8 @@ namespace shism
     for (unsigned int c = 0; c < state.size(); ++c)
       {
         double vb[n_vertices][dim], va[n_vertices][dim];
-        gather(c, velocity_before_kick, vb);
-        gather(c, velocity, va);
+        gather(c, v_before, vb);
+        gather(c, v_after, va);
         const double *corner = &corner_force[c * n_vertices * dim];
         const double *hg     = &hourglass_corner_force[hourglass ? c * n_vertices * dim : 0];
         double        work = 0., hourglass_power = 0.;
@@ -598,7 +603,7 @@ namespace shism
       }
     velocity.update_ghost_values();
     distribute_constraints(velocity);
-    book_compatible_energy(h);
+    book_corner_work(h, velocity_before_kick, velocity);
   }
 
   template <int dim>
@@ -919,19 +924,40 @@ namespace shism
 
   template <int dim>
   void
-  LagrangianBody<dim>::advance(const double t, const double dt, TimerOutput &timer)
+  LagrangianBody<dim>::begin_step(const double t,
+                                  const double dt,
+                                  TimerOutput &timer)
   {
     {
       TimerOutput::Scope scope(timer, "step - save last good state");
       save_state();
     }
+    TimerOutput::Scope scope(timer, "step - kick, drift, BCs");
+    half_step      = 0.5 * dt;
+    contact_active = false;
+    kick(0.5 * dt, t + 0.5 * dt);
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::restore_last_good()
+  {
+    restore_state();
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::end_step(const double t, const double dt, TimerOutput &timer)
+  {
     const bool axisymmetric = geometry == Geometry::axisymmetric;
     std::string local_failure;
     try
       {
         {
           TimerOutput::Scope scope(timer, "step - kick, drift, BCs");
-          kick(0.5 * dt, t + 0.5 * dt);
+          if (contact_active)
+            book_contact_velocity_change();
+          drift_velocity = velocity;
           drift(dt);
         }
         TimerOutput::Scope scope(timer, "step - kinematics");
@@ -946,11 +972,8 @@ namespace shism
       }
     const bool failed_here = !local_failure.empty();
     if (Utilities::MPI::logical_or(failed_here, communicator))
-      {
-        restore_state();
-        throw SimulationFailure(failed_here ? local_failure :
-                                              "(found on another rank)");
-      }
+      throw SimulationFailure(failed_here ? local_failure :
+                                            "(found on another rank)");
 
     {
       // q^{n+1} first: the energy equation of the material includes its work
@@ -993,8 +1016,166 @@ namespace shism
                      Utilities::to_string(where[0]) + ", " +
                      Utilities::to_string(where[1]) + ")";
           }
-        restore_state();
         throw SimulationFailure(detail);
+      }
+  }
+
+  template <int dim>
+  std::set<types::boundary_id>
+  LagrangianBody<dim>::boundary_ids() const
+  {
+    const auto ids = Utilities::MPI::compute_set_union(
+      triangulation.get_boundary_ids(), communicator);
+    return std::set<types::boundary_id>(ids.begin(), ids.end());
+  }
+
+  template <int dim>
+  SurfaceExtract<dim>
+  LagrangianBody<dim>::extract_surface(
+    const std::set<types::boundary_id> &ids) const
+  {
+    using Extract              = SurfaceExtract<dim>;
+    const auto &       part    = *velocity.get_partitioner();
+    const unsigned int n_owned = inverse_mass.size();
+    Extract            out;
+    std::set<types::global_dof_index> nodes_done, points_done;
+    std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+
+    // the nodes a vertex's x dof stands for: itself or its hanging-node masters
+    auto combination = [&](const types::global_dof_index x_dof) {
+      typename Extract::Combination c;
+      if (const auto *entries =
+            hanging_node_constraints.get_constraint_entries(x_dof))
+        for (const auto &[master, weight] : *entries)
+          c.emplace_back(master, weight);
+      else
+        c.emplace_back(x_dof, 1.);
+      return c;
+    };
+    // an owned node: every component's dof and inverse mass (0 where a
+    // boundary condition sets the velocity)
+    auto add_node = [&](const types::global_dof_index x_dof,
+                        const types::global_dof_index (&dofs)[dim],
+                        const Point<dim> &              reference) {
+      const unsigned int local = part.global_to_local(x_dof);
+      if (local >= n_owned || !nodes_done.insert(x_dof).second)
+        return;
+      typename Extract::Node node;
+      node.id        = x_dof;
+      node.reference = reference;
+      for (unsigned int d = 0; d < dim; ++d)
+        {
+          const unsigned int l = part.global_to_local(dofs[d]);
+          node.local_dofs[d]   = l;
+          node.inverse_mass[d] = velocity_is_set[l] ? 0. : inverse_mass[l];
+        }
+      out.nodes.push_back(node);
+    };
+
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      {
+        if (!cell->is_locally_owned() && !cell->is_ghost())
+          continue;
+        cell->get_dof_indices(dof_indices);
+        for (const unsigned int f : cell->face_indices())
+          {
+            if (!cell->face(f)->at_boundary() ||
+                ids.count(cell->face(f)->boundary_id()) == 0)
+              continue;
+            typename Extract::Face face;
+            for (unsigned int k = 0; k < Extract::n_face_vertices; ++k)
+              {
+                const unsigned int v =
+                  GeometryInfo<dim>::face_to_cell_vertices(f, k);
+                types::global_dof_index dofs[dim];
+                for (unsigned int d = 0; d < dim; ++d)
+                  dofs[d] = dof_indices[fe.component_to_system_index(d, v)];
+                face.vertices[k]   = combination(dofs[0]);
+                face.vertex_ids[k] = dofs[0];
+                if (face.vertices[k].size() == 1)
+                  add_node(dofs[0], dofs, cell->vertex(v));
+                if (part.in_local_range(dofs[0]) &&
+                    points_done.insert(dofs[0]).second)
+                  out.points.push_back(
+                    {dofs[0], face.vertices[k], cell->vertex(v)});
+              }
+            if (!cell->is_locally_owned())
+              continue;
+            // orient the face outward in the reference configuration
+            const Point<dim> c  = cell->center();
+            const Point<dim> fc = cell->face(f)->center();
+            const unsigned int v0 = GeometryInfo<dim>::face_to_cell_vertices(f, 0);
+            const unsigned int v1 = GeometryInfo<dim>::face_to_cell_vertices(f, 1);
+            Tensor<1, dim> n;
+            if constexpr (dim == 2)
+              {
+                const Point<dim> a = cell->vertex(v0), b = cell->vertex(v1);
+                n[0] = b[1] - a[1];
+                n[1] = a[0] - b[0];
+              }
+            else
+              {
+                const unsigned int v2 =
+                  GeometryInfo<dim>::face_to_cell_vertices(f, 2);
+                const unsigned int v3 =
+                  GeometryInfo<dim>::face_to_cell_vertices(f, 3);
+                n = cross_product_3d(cell->vertex(v3) - cell->vertex(v0),
+                                     cell->vertex(v2) - cell->vertex(v1));
+              }
+            if (n * (fc - c) < 0.)
+              {
+                std::swap(face.vertices[1], face.vertices[dim == 2 ? 0 : 2]);
+                std::swap(face.vertex_ids[1], face.vertex_ids[dim == 2 ? 0 : 2]);
+              }
+            face.reference_centre = fc;
+            out.faces.push_back(std::move(face));
+          }
+      }
+    return out;
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::apply_contact_velocity_change(
+    const std::vector<unsigned int> &local_dofs,
+    const std::vector<double> &      dv)
+  {
+    if (!contact_active)
+      contact_velocity_change = 0.;
+    contact_active  = true;
+    double *      v = velocity.begin();
+    double *      w = contact_velocity_change.begin();
+    const double *m = mass.begin();
+    const double *f = force.begin();
+    for (unsigned int k = 0; k < local_dofs.size(); ++k)
+      {
+        const unsigned int i = local_dofs[k];
+        // the kinetic-energy change m dv (v + dv / 2), less the extra work
+        // of f^n booked in book_contact_velocity_change()
+        contact_work +=
+          m[i] * dv[k] * (v[i] + 0.5 * dv[k]) - half_step * f[i] * dv[k];
+        v[i] += dv[k];
+        w[i] += dv[k];
+      }
+    velocity.update_ghost_values();
+    distribute_constraints(velocity);
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::book_contact_velocity_change()
+  {
+    // the first kick booked f^n with the velocity before contact; the step
+    // moves the nodes with the corrected one: book f^n . dv h as well
+    contact_velocity_change.update_ghost_values();
+    distribute_constraints(contact_velocity_change);
+    book_corner_work(half_step, contact_velocity_change, contact_velocity_change);
+    if (!boundary_conditions.pressure.empty())
+      {
+        const double *fe_ext = external_force.begin();
+        const double *dv     = contact_velocity_change.begin();
+        for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+          external_work += half_step * fe_ext[i] * dv[i];
       }
   }
 
@@ -1026,7 +1207,9 @@ namespace shism
     l.viscous       = viscous_work;
     l.damping       = damping_work;
     l.external_work = external_work;
-    double values[9] = {l.kinetic,
+    l.contact_work  = contact_work;
+    double values[10] = {l.contact_work,
+                        l.kinetic,
                         l.internal,
                         l.hourglass,
                         l.viscous,
@@ -1036,12 +1219,13 @@ namespace shism
                         l.momentum[1],
                         l.momentum[2]};
     double mass_sum  = Utilities::MPI::sum(l.mass, communicator);
-    double sums[9];
-    Utilities::MPI::sum(ArrayView<const double>(values, 9),
+    double sums[10];
+    Utilities::MPI::sum(ArrayView<const double>(values, 10),
                         communicator,
-                        ArrayView<double>(sums, 9));
-    std::copy(sums, sums + 9, values);
+                        ArrayView<double>(sums, 10));
     EnergyLedger g;
+    g.contact_work  = sums[0];
+    std::copy(sums + 1, sums + 10, values);
     g.kinetic       = values[0];
     g.internal      = values[1];
     g.hourglass     = values[2];

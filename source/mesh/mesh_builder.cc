@@ -16,7 +16,7 @@ namespace shism
     const char *generator_names =
       "hyper_rectangle|subdivided_hyper_rectangle|hyper_cube|"
       "subdivided_hyper_cube|hyper_shell|cylinder|subdivided_cylinder|"
-      "cylinder_shell|hyper_ball|gmsh file";
+      "cylinder_shell|hyper_ball|quarter_hyper_ball|half_hyper_ball|gmsh file";
   }
 
   void

@@ -4,6 +4,7 @@
 #include <deal.II/base/parameter_handler.h>
 
 #include <shism/base/scene_file.h>
+#include <shism/contact/contact_pair.h>
 #include <shism/lagrange/lagrangian_body.h>
 
 #include <memory>
@@ -27,7 +28,9 @@ namespace shism
   };
 
   /**
-   * A scene: its bodies, the time loop (one global CFL time step), output,
+   * A scene: its bodies and contact pairs, the time loop (one global CFL
+   * time step; each step: first half kick of every body, contact, the rest
+   * of every body's step), output,
    * history, diagnostics, and the error against a declared exact solution.
    */
   template <int dim>
@@ -35,8 +38,9 @@ namespace shism
   {
   public:
     static void
-    declare_parameters(dealii::ParameterHandler &     prm,
-                       const std::vector<std::string> &body_names);
+    declare_parameters(dealii::ParameterHandler &      prm,
+                       const std::vector<std::string> &body_names,
+                       const std::vector<std::string> &contact_names);
 
     /// `extra_refinement` global levels on every body (refinement studies);
     /// `output_directory` overrides Output/Directory if not empty.
@@ -59,6 +63,7 @@ namespace shism
     const unsigned int                              extra_refinement;
     const bool                                      verbose;
     std::vector<std::unique_ptr<LagrangianBody<dim>>> bodies;
+    std::vector<std::unique_ptr<ContactPair<dim>>>    contacts;
 
     double       end_time, cfl, min_dt, max_dt;
     unsigned int max_steps;

@@ -11,26 +11,34 @@ namespace shism
 {
   /**
    * A scene file: the ParameterHandler with every section a scene can have,
-   * parsed in two passes (the first reads Geometry and the body names, which
+   * parsed in two passes (the first reads Geometry, the body names and the
+   * contact pair names, which
    * decide what the second declares). Every error becomes an InputError
    * naming the file, the line, the entry and what is accepted.
    */
   class SceneFile
   {
   public:
-    /// Parse `file`; `file` empty: declare with one body "body" (for
-    /// --print-parameters).
+    /// Parse `file`; `file` empty: declare with one body "body" and one
+    /// contact pair "pair" (for --print-parameters).
     explicit SceneFile(const std::string &file);
 
     dealii::ParameterHandler prm;
     std::string              file;
     Geometry                 geometry;
     std::vector<std::string> body_names;
+    std::vector<std::string> contact_names;
 
     static std::string
     body_section(const std::string &name)
     {
       return "Body " + name;
+    }
+
+    static std::string
+    contact_section(const std::string &name)
+    {
+      return "Contact " + name;
     }
 
   private:

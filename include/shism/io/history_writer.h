@@ -15,7 +15,7 @@ namespace shism
 
     void
     write(unsigned int step, double time, double dt, const EnergyLedger &ledger,
-          double energy_error, double mass_error);
+          double energy_error, double mass_error, double penetration_ratio);
 
     void
     flush();

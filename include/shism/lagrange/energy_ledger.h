@@ -14,16 +14,19 @@ namespace shism
     double                viscous  = 0.; ///< work of q, part of internal
     double                damping  = 0.;
     double                external_work = 0.;
+    double                contact_work  = 0.; ///< of contact forces on the bodies
     std::array<double, 3> momentum{{0., 0., 0.}};
     double                mass = 0.;
 
     /// Everything the body holds or has dissipated, minus the work done on
-    /// it (the artificial viscosity's work has heated the material: it is in
-    /// the internal energy).
+    /// it by loads, boundary conditions and contact (the artificial
+    /// viscosity's work has heated the material: it is in the internal
+    /// energy).
     double
     balance() const
     {
-      return kinetic + internal + hourglass + damping - external_work;
+      return kinetic + internal + hourglass + damping - external_work -
+             contact_work;
     }
 
     EnergyLedger &
@@ -35,6 +38,7 @@ namespace shism
       viscous += other.viscous;
       damping += other.damping;
       external_work += other.external_work;
+      contact_work += other.contact_work;
       for (unsigned int d = 0; d < 3; ++d)
         momentum[d] += other.momentum[d];
       mass += other.mass;

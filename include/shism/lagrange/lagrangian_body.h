@@ -14,6 +14,7 @@
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <shism/base/geometry.h>
+#include <shism/contact/surface_extract.h>
 #include <shism/lagrange/boundary_conditions.h>
 #include <shism/lagrange/energy_ledger.h>
 #include <shism/lagrange/q1_geometry.h>
@@ -22,6 +23,7 @@
 #include <shism/mesh/mesh_builder.h>
 
 #include <memory>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -65,11 +67,61 @@ namespace shism
     double
     stable_time_step() const;
 
-    /// Advance from t to t + dt, timing the phases in `timer`. Throws
-    /// SimulationFailure (after restoring the state at t) if a cell inverts
-    /// or a value is not finite.
+    /// First half of the step from t to t + dt: keep the state at t as the
+    /// last good one, then the first half kick (velocity at t + dt/2).
+    /// Contact corrects that velocity before end_step().
     void
-    advance(double t, double dt, dealii::TimerOutput &timer);
+    begin_step(double t, double dt, dealii::TimerOutput &timer);
+
+    /// Second half: drift, kinematics, stress update, forces, second half
+    /// kick. Throws SimulationFailure if a cell inverts or a value is not
+    /// finite; the caller then restores the last good state of every body.
+    void
+    end_step(double t, double dt, dealii::TimerOutput &timer);
+
+    /// Back to the state saved by the last begin_step().
+    void
+    restore_last_good();
+
+    /// The boundary ids of the whole mesh (all ranks).
+    std::set<dealii::types::boundary_id>
+    boundary_ids() const;
+
+    /// This rank's share of the boundary with the given ids (for contact).
+    SurfaceExtract<dim>
+    extract_surface(const std::set<dealii::types::boundary_id> &ids) const;
+
+    const VectorType &
+    current_position() const
+    {
+      return position;
+    }
+
+    const VectorType &
+    current_velocity() const
+    {
+      return velocity;
+    }
+
+    /// The velocity of the previous step's drift, v^{n-1/2}.
+    const VectorType &
+    previous_drift_velocity() const
+    {
+      return drift_velocity;
+    }
+
+    /// Add contact velocity increments `dv` to the owned dofs `local_dofs`
+    /// (between the kicks) and book the contact work. Collective (ghost
+    /// update).
+    ///
+    /// The impulse J = m dv acts like a force J / dt of the leapfrog step
+    /// v^{n+1/2} = v^{n-1/2} + dt (f^n + J / dt) / m, so its work is
+    /// J (v^{n-1/2} + v^{n+1/2}) / 2 (zero while two surfaces move
+    /// together) and the work of f^n is booked with the corrected v^{n+1/2}
+    /// (end_step), which keeps the compatible energy update exact.
+    void
+    apply_contact_velocity_change(const std::vector<unsigned int> &local_dofs,
+                                  const std::vector<double> &      dv);
 
     /// Global energies, momentum, ... now.
     EnergyLedger
@@ -164,7 +216,11 @@ namespace shism
     void
     kick(double h, double t_bc);
     void
-    book_compatible_energy(double h);
+    book_contact_velocity_change();
+    /// Book the corner-force work over a kick of length h done with the
+    /// mean of two nodal velocity fields in the cells' energies.
+    void
+    book_corner_work(double h, const VectorType &v_before, const VectorType &v_after);
     void
     drift(double dt);
     void
@@ -239,6 +295,10 @@ namespace shism
     // corner forces of each cell (stress and q; hourglass), [cell][vertex][i]
     std::vector<double> corner_force, hourglass_corner_force;
     VectorType          velocity_before_kick;
+    // v^{n-1/2}; this step's contact velocity changes
+    VectorType drift_velocity, contact_velocity_change;
+    double     half_step      = 0.;
+    bool       contact_active = false;
 
     // cell state and per-step scratch
     CellState         state;
@@ -255,5 +315,6 @@ namespace shism
     double viscous_work   = 0.;
     double damping_work   = 0.;
     double external_work  = 0.;
+    double contact_work   = 0.;
   };
 } // namespace shism
