@@ -123,16 +123,14 @@ function(contact_test name)
 endfunction()
 
 # Two bars colliding: pressure rho c v / 2 within 2 %, momentum to 1e-12,
-# velocities exchanged within 2 %, at the finest of 4 levels; contact time
-# 2 L / c within one step (iterative projection). The penalty spring's
-# compliance delays the separation by about two steps at the stability
-# bound (doc/contact.md): its bound is three steps.
+# velocities exchanged within 2 %, contact time 2 L / c within one step, at
+# the finest of 4 levels; both methods.
 set(BARS --speed 0.01 --area 0.125 --pressure 0.005 --pressure-tol 0.02
     --duration 2 --momentum-tol 1e-12 --exchange-tol 0.02 --levels 4)
 contact_test(contact_bars_iterative_projection
   bars ${CONTACT}/bars-colliding.prm ${BARS} --duration-steps 1 --iterative)
 contact_test(contact_bars_penalty
-  bars ${CONTACT}/bars-colliding-penalty.prm ${BARS} --duration-steps 3)
+  bars ${CONTACT}/bars-colliding-penalty.prm ${BARS} --duration-steps 1)
 # in 3D (bilinear master faces), matching faces and unlike faces with
 # hanging nodes (their level jump reflects part of the step wave, so the
 # contact time is reported, not bounded: doc/verification.md)
@@ -212,3 +210,4 @@ shism_test(bad_input_convergence_without_exact_solution
 set_tests_properties(mpi_elastic_bar_band mpi_lame_cylinder mpi_elastic_bar_3d PROPERTIES PROCESSORS 2)
 add_subdirectory(analysis)
 add_subdirectory(material_point)
+add_subdirectory(contact)
