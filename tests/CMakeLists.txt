@@ -211,3 +211,4 @@ set_tests_properties(mpi_elastic_bar_band mpi_lame_cylinder mpi_elastic_bar_3d P
 add_subdirectory(analysis)
 add_subdirectory(material_point)
 add_subdirectory(contact)
+add_subdirectory(ale)

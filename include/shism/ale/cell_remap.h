@@ -1,0 +1,86 @@
+#pragma once
+
+#include <shism/ale/region_moments.h>
+#include <shism/ale/remap_topology.h>
+
+#include <vector>
+
+namespace shism
+{
+  /**
+   * Conservative remap of cell averages from one Q1 mesh to another with
+   * the same connectivity (an ALE mesh motion), in flux form: each face's
+   * swept region (the region between its old and its new position) carries
+   * the donor cell's reconstruction across. The swept regions' volumes and
+   * first moments are exact (planar polygons, volumes of revolution,
+   * trilinear hexahedra), and the lateral sides of neighbouring swept
+   * regions coincide, so V_new = V_old + sum of swept volumes holds to
+   * round-off (the geometric conservation law) and a uniform state stays
+   * uniform. Second order by a piecewise-linear reconstruction (least
+   * squares over the vertex neighbours, exact for linear fields) with the
+   * Barth-Jespersen limiter: the reconstruction at the cell's vertices
+   * stays within the range of the cell and its vertex neighbours, so there
+   * are no new extrema while the faces move less than a cell, and linear
+   * fields are left alone away from the boundary.
+   */
+  template <int dim>
+  class CellRemap
+  {
+  public:
+    enum class Reconstruction
+    {
+      first_order,
+      linear,
+      limited_linear
+    };
+
+    CellRemap(const RemapTopology<dim> &topology, bool axisymmetric);
+
+    /// The geometry of the motion from the node positions x_old to x_new
+    /// (flat, by local dof; hanging nodes on their coarse faces).
+    void
+    set_motion(const double *x_old, const double *x_new);
+
+    /// New cell averages of a field given by its old cell averages per unit
+    /// volume (a density: mass, momentum or energy per volume), such that
+    /// sum(average * V) changes only by what crosses the boundary.
+    void
+    remap_density(const std::vector<double> &old_average,
+                  std::vector<double> &      new_average,
+                  Reconstruction             reconstruction) const;
+
+    const std::vector<RegionMoments<dim>> &
+    old_cells() const
+    {
+      return cell_old;
+    }
+
+    const std::vector<RegionMoments<dim>> &
+    new_cells() const
+    {
+      return cell_new;
+    }
+
+    /// max over cells |V_new - V_old - sum of swept volumes| / V_old
+    double
+    geometric_conservation_residual() const;
+
+    /// What left through the boundary in the last remap_density().
+    double
+    outflow() const
+    {
+      return last_outflow;
+    }
+
+  private:
+    std::vector<dealii::Tensor<1, dim>>
+    gradients(const std::vector<double> &average, bool limited) const;
+
+    const RemapTopology<dim> &      topology;
+    const bool                      axisymmetric;
+    std::vector<RegionMoments<dim>> cell_old, cell_new, swept;
+    /// old vertex positions of each cell (the limiter's evaluation points)
+    std::vector<std::array<dealii::Point<dim>, 1u << dim>> cell_vertices;
+    mutable double last_outflow = 0.;
+  };
+} // namespace shism

@@ -1,0 +1,10 @@
+# Unit tests of the ALE remap: the swept volumes of cell faces (the
+# geometric conservation law on perturbed patches in 2D plane, 2D
+# axisymmetric and 3D, against the element's volumes) and the flux-form
+# cell remap (uniform state, linear field, cyclic remap).
+foreach(name swept_volume remap)
+  add_executable(ale_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
+  target_link_libraries(ale_${name} shism_lib)
+  deal_ii_setup_target(ale_${name})
+  add_test(NAME ale_${name} COMMAND ale_${name})
+endforeach()

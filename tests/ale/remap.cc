@@ -1,0 +1,323 @@
+// The flux-form cell remap (include/shism/ale/cell_remap.h) on Q1 meshes
+// built with deal.II, with and without hanging nodes:
+// * a uniform state stays uniform to round-off under random and smooth mesh
+//   motions (2D plane, axisymmetric, 3D): the geometric conservation law;
+// * a linear field is preserved to round-off on the deforming mesh of the
+//   Amanzi test (../shared/validation/benchmarks.md) by the unlimited
+//   second-order remap (the limited one is reported);
+// * cyclic remap (the mesh is moved out and back, remapped every step) of
+//   a smooth Gaussian, a C1 cosine bump and a step: L1 error against the
+//   initial field at four resolutions, observed order, no new extrema,
+//   mass to round-off.
+
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/dofs/dof_tools.h>
+
+#include <deal.II/fe/fe_q.h>
+#include <deal.II/fe/fe_system.h>
+
+#include <deal.II/grid/grid_generator.h>
+#include <deal.II/grid/tria.h>
+
+#include <deal.II/lac/affine_constraints.h>
+
+#include <shism/ale/cell_remap.h>
+
+#include "../unit_check.h"
+
+#include <algorithm>
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+
+using namespace dealii;
+using namespace shism;
+
+namespace
+{
+  /// A Q1 mesh of the unit square/cube (in axisymmetry r in [0, 1]) with
+  /// reference node positions, optionally refined once where x < 0.5.
+  template <int dim>
+  struct Mesh
+  {
+    Triangulation<dim>                triangulation;
+    FESystem<dim>                     fe{FE_Q<dim>(1), dim};
+    DoFHandler<dim>                   dof_handler;
+    AffineConstraints<double>         hanging;
+    std::shared_ptr<Utilities::MPI::Partitioner> partitioner;
+    std::vector<double>               reference; // by dof
+    RemapTopology<dim>                topology;
+
+    Mesh(const unsigned int n, const bool refine_half)
+      : dof_handler(triangulation)
+    {
+      GridGenerator::subdivided_hyper_cube(triangulation, n, 0., 1.);
+      if (refine_half)
+        {
+          for (const auto &cell : triangulation.active_cell_iterators())
+            if (cell->center()[0] < 0.5)
+              cell->set_refine_flag();
+          triangulation.execute_coarsening_and_refinement();
+        }
+      dof_handler.distribute_dofs(fe);
+      DoFTools::make_hanging_node_constraints(dof_handler, hanging);
+      hanging.close();
+      partitioner = std::make_shared<Utilities::MPI::Partitioner>(
+        dof_handler.locally_owned_dofs(), MPI_COMM_SELF);
+      reference.assign(dof_handler.n_dofs(), 0.);
+      std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+      for (const auto &cell : dof_handler.active_cell_iterators())
+        {
+          cell->get_dof_indices(dofs);
+          for (unsigned int i = 0; i < dofs.size(); ++i)
+            {
+              const auto [component, vertex] = fe.system_to_component_index(i);
+              reference[dofs[i]] = cell->vertex(vertex)[component];
+            }
+        }
+      topology = RemapTopology<dim>::build(dof_handler, *partitioner);
+    }
+
+    /// Positions X + u(X), u zero in the normal direction on the boundary
+    /// of the unit box; hanging nodes put back on their coarse faces.
+    std::vector<double>
+    moved(const std::function<double(const Point<dim> &, unsigned int)> &u) const
+    {
+      std::vector<double> x = reference;
+      for (unsigned int i = 0; i < x.size(); i += dim)
+        {
+          Point<dim> X;
+          for (unsigned int d = 0; d < dim; ++d)
+            X[d] = reference[i + d];
+          for (unsigned int d = 0; d < dim; ++d)
+            {
+              const bool on_boundary = X[d] < 1e-12 || X[d] > 1. - 1e-12;
+              if (!on_boundary)
+                x[i + d] += u(X, d);
+            }
+        }
+      Vector<double> v(x.begin(), x.end());
+      hanging.distribute(v);
+      std::copy(v.begin(), v.end(), x.begin());
+      return x;
+    }
+  };
+
+  /// The smooth motion of the Amanzi test, amplitude a, in each direction
+  /// (zero normal component on the box boundary).
+  template <int dim>
+  double
+  vortex(const Point<dim> &X, const unsigned int d, const double a)
+  {
+    double value = a;
+    for (unsigned int e = 0; e < dim; ++e)
+      value *= e == d ? std::sin(M_PI * X[e]) : std::cos(M_PI * X[e]);
+    return d == 1 ? -value : value;
+  }
+
+  template <int dim>
+  std::string
+  label(const bool axisymmetric)
+  {
+    return dim == 3 ? "3D" : axisymmetric ? "axisymmetric" : "plane";
+  }
+
+  template <int dim>
+  void
+  uniform_state(const bool axisymmetric, const bool refine_half)
+  {
+    Mesh<dim>        mesh(8, refine_half);
+    std::mt19937     random(7);
+    std::uniform_real_distribution<double> shake(-0.2 / 8, 0.2 / 8);
+    const auto random_motion = [&](const Point<dim> &, unsigned int) { return shake(random); };
+    const auto smooth_motion = [&](const Point<dim> &X, unsigned int d) {
+      return vortex(X, d, 0.1);
+    };
+    for (const auto &[name, motion] :
+         {std::make_pair(std::string("random"),
+                         std::function<double(const Point<dim> &, unsigned int)>(random_motion)),
+          std::make_pair(std::string("smooth"),
+                         std::function<double(const Point<dim> &, unsigned int)>(smooth_motion))})
+      {
+        const auto        x_new = mesh.moved(motion);
+        CellRemap<dim>    remap(mesh.topology, axisymmetric);
+        remap.set_motion(mesh.reference.data(), x_new.data());
+        std::vector<double> u(mesh.topology.cell_dofs.size(), 1.7), u_new;
+        remap.remap_density(u, u_new, CellRemap<dim>::Reconstruction::limited_linear);
+        double deviation = 0.;
+        for (const double v : u_new)
+          deviation = std::max(deviation, std::abs(v / 1.7 - 1.));
+        const std::string what = label<dim>(axisymmetric) + (refine_half ? ", hanging nodes" : "") +
+                                 ", " + name + " motion: ";
+        unit_check::check(what + "geometric conservation residual",
+                          remap.geometric_conservation_residual(), 0., 1e-13);
+        unit_check::check(what + "uniform state, largest relative change", deviation, 0., 1e-13);
+      }
+  }
+
+  /// Amanzi: a 20 x 20 mesh moved by u = 0.2 sin(pi x) cos(pi y),
+  /// v = -0.2 cos(pi x) sin(pi y) in 10 steps to t = 1, a linear field
+  /// remapped at every step; its new cell averages against the exact ones.
+  void
+  linear_field(const bool axisymmetric, const typename CellRemap<2>::Reconstruction r,
+               const std::string &name)
+  {
+    Mesh<2>                  mesh(20, false);
+    const auto               f = [](const Tensor<1, 2> &x) { return 1. + 2. * x[0] + 3. * x[1]; };
+    std::vector<double>      x_old = mesh.reference;
+    CellRemap<2>             remap(mesh.topology, axisymmetric);
+    std::vector<double>      u;
+    double                   error = 0., boundary_error = 0.;
+    for (unsigned int step = 1; step <= 10; ++step)
+      {
+        const double t     = step / 10.;
+        const auto   x_new = mesh.moved([t](const Point<2> &X, unsigned int d) {
+          return t * vortex(X, d, 0.2);
+        });
+        remap.set_motion(x_old.data(), x_new.data());
+        if (step == 1)
+          for (const auto &c : remap.old_cells())
+            u.push_back(f(c.moment / c.volume));
+        std::vector<double> u_new;
+        remap.remap_density(u, u_new, r);
+        u = u_new;
+        x_old = x_new;
+      }
+    for (unsigned int c = 0; c < u.size(); ++c)
+      {
+        const auto & m = remap.new_cells()[c];
+        const double e = std::abs(u[c] - f(m.moment / m.volume));
+        if (mesh.topology.touches_boundary(c))
+          boundary_error = std::max(boundary_error, e);
+        else
+          error = std::max(error, e);
+      }
+    const std::string what = label<2>(axisymmetric) + ", Amanzi linear field, " + name;
+    if (r == CellRemap<2>::Reconstruction::linear)
+      unit_check::check(what + ": largest error of the cell averages",
+                        std::max(error, boundary_error), 0., 1e-12);
+    else
+      // the limiter keeps its one-sided bounds at the boundary, where a
+      // linear field's vertex values lie beyond the neighbouring averages
+      // (cell_remap.h): reported, not asserted
+      std::cout << "        " << what << ": largest error of the cell averages "
+                << boundary_error << " in cells at the boundary, " << error
+                << " elsewhere" << std::endl;
+  }
+
+  /// One cycle out and back, `steps` remaps; the L1 error against the
+  /// initial averages (relative to the L1 norm of the field minus its
+  /// background 1), and the range and mass checks.
+  double
+  cyclic(const unsigned int n, const std::function<double(const Point<2> &)> &field,
+         const std::string &name, const bool report)
+  {
+    Mesh<2>            mesh(n, false);
+    const unsigned int steps = 8 * n;
+    std::vector<double> x_old = mesh.reference;
+    CellRemap<2>        remap(mesh.topology, false);
+    std::vector<double> u, u0;
+    double              lo = 1e300, hi = -1e300, mass0 = 0.;
+    for (unsigned int step = 1; step <= steps; ++step)
+      {
+        const double t     = static_cast<double>(step) / steps;
+        const auto   x_new = mesh.moved([t](const Point<2> &X, unsigned int d) {
+          return std::sin(2. * M_PI * t) * vortex(X, d, 0.1);
+        });
+        remap.set_motion(x_old.data(), x_new.data());
+        if (step == 1)
+          {
+            for (const auto &c : remap.old_cells())
+              {
+                // the cell average by 4 x 4 Gauss on the (square) initial cell
+                const Point<2> centre(c.moment / c.volume);
+                const double   h = 1. / n, g[4] = {-0.861136311594053, -0.339981043584856,
+                                                    0.339981043584856, 0.861136311594053},
+                             w[4] = {0.347854845137454, 0.652145154862546,
+                                     0.652145154862546, 0.347854845137454};
+                double avg = 0.;
+                for (unsigned int i = 0; i < 4; ++i)
+                  for (unsigned int j = 0; j < 4; ++j)
+                    avg += w[i] * w[j] / 4. *
+                           field(Point<2>(centre[0] + 0.5 * h * g[i], centre[1] + 0.5 * h * g[j]));
+                u.push_back(avg);
+                lo = std::min(lo, avg);
+                hi = std::max(hi, avg);
+                mass0 += avg * c.volume;
+              }
+            u0 = u;
+          }
+        std::vector<double> u_new;
+        remap.remap_density(u, u_new, CellRemap<2>::Reconstruction::limited_linear);
+        u     = u_new;
+        x_old = x_new;
+      }
+    double error = 0., norm = 0., mass = 0., new_lo = 1e300, new_hi = -1e300;
+    for (unsigned int c = 0; c < u.size(); ++c)
+      {
+        const double V = remap.new_cells()[c].volume;
+        error += std::abs(u[c] - u0[c]) * V;
+        norm += std::abs(u0[c] - 1.) * V;
+        mass += u[c] * V;
+        new_lo = std::min(new_lo, u[c]);
+        new_hi = std::max(new_hi, u[c]);
+      }
+    if (report)
+      {
+        const std::string what = "cyclic " + name + ", " + std::to_string(n) + "^2 cells, " +
+                                 std::to_string(steps) + " remaps: ";
+        unit_check::expect(new_lo >= lo - 1e-12 && new_hi <= hi + 1e-12,
+                           what + "no new extrema (range [" + std::to_string(new_lo) + ", " +
+                             std::to_string(new_hi) + "] within [" + std::to_string(lo) + ", " +
+                             std::to_string(hi) + "])");
+        unit_check::check(what + "relative mass change", (mass - mass0) / mass0, 0., 1e-13);
+      }
+    return error / norm;
+  }
+} // namespace
+
+int
+main()
+{
+  for (const bool hanging : {false, true})
+    {
+      uniform_state<2>(false, hanging);
+      uniform_state<2>(true, hanging);
+      uniform_state<3>(false, hanging);
+    }
+  for (const bool axisymmetric : {false, true})
+    {
+      linear_field(axisymmetric, CellRemap<2>::Reconstruction::linear, "unlimited");
+      linear_field(axisymmetric, CellRemap<2>::Reconstruction::limited_linear, "limited");
+    }
+
+  const auto radius = [](const Point<2> &x) {
+    return std::hypot(x[0] - 0.5, x[1] - 0.5);
+  };
+  const std::vector<std::pair<std::string, std::function<double(const Point<2> &)>>> fields = {
+    {"Gaussian", [&](const Point<2> &x) { return 1. + std::exp(-std::pow(radius(x) / 0.15, 2)); }},
+    {"cosine bump",
+     [&](const Point<2> &x) {
+       const double r = radius(x);
+       return r < 0.3 ? 1. + std::pow(std::cos(M_PI * r / 0.6), 2) : 1.;
+     }},
+    {"step", [&](const Point<2> &x) { return radius(x) < 0.3 ? 2. : 1.; }}};
+  for (const auto &[name, field] : fields)
+    {
+      std::vector<double> errors;
+      for (const unsigned int n : {16u, 32u, 64u, 128u})
+        errors.push_back(cyclic(n, field, name, true));
+      std::ostringstream line;
+      line << "cyclic " << name << ": L1 errors";
+      for (const double e : errors)
+        line << ' ' << e;
+      const double order = std::log2(errors[2] / errors[3]);
+      line << ", observed order of the last two " << order;
+      if (name == "Gaussian")
+        unit_check::expect(order >= 1.8, line.str() + " (>= 1.8)");
+      else
+        unit_check::expect(errors[3] < errors[2], line.str() + " (decreasing)");
+    }
+  return unit_check::exit_status();
+}
