@@ -9,7 +9,7 @@ namespace shism
 
   namespace
   {
-    template <int dim, unsigned int n>
+    template <int dim>
     Point<dim>
     point_of(const double *x, const std::array<unsigned int, dim> &dofs)
     {
@@ -35,7 +35,7 @@ namespace shism
     cell_new.resize(n_cells);
     cell_vertices.resize(n_cells);
     auto at = [](const double *x, const std::array<unsigned int, dim> &dofs) {
-      return point_of<dim, 0>(x, dofs);
+      return point_of<dim>(x, dofs);
     };
     for (unsigned int c = 0; c < n_cells; ++c)
       {
@@ -163,40 +163,99 @@ namespace shism
   }
 
   template <int dim>
-  void
-  CellRemap<dim>::remap_density(const std::vector<double> &u,
-                                std::vector<double> &      u_new,
-                                const Reconstruction       reconstruction) const
+  std::vector<double>
+  CellRemap<dim>::face_fluxes(const std::vector<double> &u,
+                              const Reconstruction       reconstruction) const
   {
     const unsigned int n_cells = cell_old.size();
     const auto         grad =
       reconstruction == Reconstruction::first_order ?
         std::vector<Tensor<1, dim>>(n_cells) :
         gradients(u, reconstruction == Reconstruction::limited_linear);
+    std::vector<double> flux(topology.faces.size(), 0.);
+    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+      {
+        const int donor = this->donor(f);
+        if (donor < 0)
+          continue; // nothing flows in from outside
+        // the integral of the donor's linear reconstruction over the swept
+        // region: u V + grad . (M - x_c V), exact for linear fields
+        const auto &         s  = swept[f];
+        const Tensor<1, dim> xc = cell_old[donor].moment / cell_old[donor].volume;
+        flux[f] = u[donor] * s.volume + grad[donor] * (s.moment - s.volume * xc);
+      }
+    return flux;
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_density(const std::vector<double> &u,
+                                std::vector<double> &      u_new,
+                                const Reconstruction       reconstruction) const
+  {
+    const unsigned int  n_cells = cell_old.size();
+    const auto          flux    = face_fluxes(u, reconstruction);
     std::vector<double> amount(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       amount[c] = u[c] * cell_old[c].volume;
     last_outflow = 0.;
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
-        const auto &face  = topology.faces[f];
-        const auto &s     = swept[f];
-        const int   donor = s.volume > 0. ? face.cells[1] : face.cells[0];
-        if (donor < 0)
-          continue; // nothing flows in from outside
-        // the integral of the donor's linear reconstruction over the swept
-        // region: u V + grad . (M - x_c V), exact for linear fields
-        const Tensor<1, dim> xc = cell_old[donor].moment / cell_old[donor].volume;
-        const double flux = u[donor] * s.volume + grad[donor] * (s.moment - s.volume * xc);
-        amount[face.cells[0]] += flux;
+        const auto &face = topology.faces[f];
+        amount[face.cells[0]] += flux[f];
         if (face.cells[1] >= 0)
-          amount[face.cells[1]] -= flux;
+          amount[face.cells[1]] -= flux[f];
         else
-          last_outflow -= flux;
+          last_outflow -= flux[f];
       }
     u_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       u_new[c] = amount[c] / cell_new[c].volume;
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_specific(const std::vector<double> &density,
+                                 const std::vector<double> &q,
+                                 std::vector<double> &      q_new,
+                                 const Reconstruction       reconstruction) const
+  {
+    const unsigned int n_cells = cell_old.size();
+    const auto         mass_flux = face_fluxes(density, reconstruction);
+    const auto         grad =
+      reconstruction == Reconstruction::first_order ?
+        std::vector<Tensor<1, dim>>(n_cells) :
+        gradients(q, reconstruction == Reconstruction::limited_linear);
+    std::vector<double> mass(n_cells), amount(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        mass[c]   = density[c] * cell_old[c].volume;
+        amount[c] = mass[c] * q[c];
+      }
+    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+      {
+        const int donor = this->donor(f);
+        if (donor < 0)
+          continue;
+        // the mass flux carries q reconstructed at the swept region's
+        // centroid: a uniform q stays uniform whatever the density does
+        const auto &s  = swept[f];
+        double      qf = q[donor];
+        if (std::abs(s.volume) > 1e-14 * cell_old[donor].volume)
+          qf += grad[donor] * (s.moment / s.volume -
+                               cell_old[donor].moment / cell_old[donor].volume);
+        const auto &face = topology.faces[f];
+        for (const int side : {0, 1})
+          if (face.cells[side] >= 0)
+            {
+              const double sign = side == 0 ? 1. : -1.;
+              mass[face.cells[side]] += sign * mass_flux[f];
+              amount[face.cells[side]] += sign * mass_flux[f] * qf;
+            }
+      }
+    q_new.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      q_new[c] = mass[c] > 0. ? amount[c] / mass[c] : q[c];
   }
 
   template class CellRemap<2>;

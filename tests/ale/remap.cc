@@ -8,7 +8,8 @@
 // * cyclic remap (the mesh is moved out and back, remapped every step) of
 //   a smooth Gaussian, a C1 cosine bump and a step: L1 error against the
 //   initial field at four resolutions, observed order, no new extrema,
-//   mass to round-off.
+//   mass to round-off; a specific step carried by the density stays in its
+//   range and its mass-weighted sum is conserved.
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -153,6 +154,32 @@ namespace
         unit_check::check(what + "geometric conservation residual",
                           remap.geometric_conservation_residual(), 0., 1e-13);
         unit_check::check(what + "uniform state, largest relative change", deviation, 0., 1e-13);
+
+        // a uniform specific quantity carried by a non-uniform density stays
+        // uniform, and sum(rho V q) is conserved
+        std::vector<double> rho, q, rho_new, q_new;
+        for (const auto &c : remap.old_cells())
+          {
+            const Tensor<1, dim> x = c.moment / c.volume;
+            rho.push_back(1. + std::exp(-10. * x.norm_square()));
+            q.push_back(2.5 + std::sin(7. * x[0]));
+          }
+        remap.remap_density(rho, rho_new, CellRemap<dim>::Reconstruction::limited_linear);
+        std::vector<double> q_uniform(q.size(), 2.5);
+        remap.remap_specific(rho, q_uniform, q_new, CellRemap<dim>::Reconstruction::limited_linear);
+        double q_deviation = 0.;
+        for (const double v : q_new)
+          q_deviation = std::max(q_deviation, std::abs(v / 2.5 - 1.));
+        unit_check::check(what + "uniform specific field on a varying density, largest relative change",
+                          q_deviation, 0., 1e-13);
+        remap.remap_specific(rho, q, q_new, CellRemap<dim>::Reconstruction::limited_linear);
+        double before = 0., after = 0.;
+        for (unsigned int c = 0; c < q.size(); ++c)
+          {
+            before += rho[c] * q[c] * remap.old_cells()[c].volume;
+            after += rho_new[c] * q_new[c] * remap.new_cells()[c].volume;
+          }
+        unit_check::check(what + "sum(rho V q) relative change", (after - before) / before, 0., 1e-13);
       }
   }
 
@@ -217,7 +244,7 @@ namespace
     const unsigned int steps = 8 * n;
     std::vector<double> x_old = mesh.reference;
     CellRemap<2>        remap(mesh.topology, false);
-    std::vector<double> u, u0;
+    std::vector<double> u, u0, q, q0;
     double              lo = 1e300, hi = -1e300, mass0 = 0.;
     for (unsigned int step = 1; step <= steps; ++step)
       {
@@ -242,18 +269,30 @@ namespace
                     avg += w[i] * w[j] / 4. *
                            field(Point<2>(centre[0] + 0.5 * h * g[i], centre[1] + 0.5 * h * g[j]));
                 u.push_back(avg);
+                // a step of a specific quantity, carried by this density
+                q.push_back(centre[0] < 0.5 ? 3. : 1.);
                 lo = std::min(lo, avg);
                 hi = std::max(hi, avg);
                 mass0 += avg * c.volume;
               }
             u0 = u;
+            q0 = q;
           }
-        std::vector<double> u_new;
+        std::vector<double> u_new, q_new;
         remap.remap_density(u, u_new, CellRemap<2>::Reconstruction::limited_linear);
+        remap.remap_specific(u, q, q_new, CellRemap<2>::Reconstruction::limited_linear);
         u     = u_new;
+        q     = q_new;
         x_old = x_new;
       }
     double error = 0., norm = 0., mass = 0., new_lo = 1e300, new_hi = -1e300;
+    double carried0 = 0., carried = 0.;
+    for (unsigned int c = 0; c < u.size(); ++c)
+      {
+        carried0 += u0[c] * q0[c] * (1. / (n * n));
+        carried += u[c] * q[c] * remap.new_cells()[c].volume;
+      }
+    const auto [q_lo, q_hi] = std::minmax_element(q.begin(), q.end());
     for (unsigned int c = 0; c < u.size(); ++c)
       {
         const double V = remap.new_cells()[c].volume;
@@ -272,6 +311,11 @@ namespace
                              std::to_string(new_hi) + "] within [" + std::to_string(lo) + ", " +
                              std::to_string(hi) + "])");
         unit_check::check(what + "relative mass change", (mass - mass0) / mass0, 0., 1e-13);
+        unit_check::expect(*q_lo >= 1. - 1e-12 && *q_hi <= 3. + 1e-12,
+                           what + "a specific step carried by it stays in [1, 3] ([" +
+                             std::to_string(*q_lo) + ", " + std::to_string(*q_hi) + "])");
+        unit_check::check(what + "relative change of sum(rho V q)",
+                          (carried - carried0) / carried0, 0., 1e-13);
       }
     return error / norm;
   }

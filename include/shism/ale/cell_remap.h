@@ -49,6 +49,16 @@ namespace shism
                   std::vector<double> &      new_average,
                   Reconstruction             reconstruction) const;
 
+    /// New cell values of a specific (per-mass) field q carried by the
+    /// density: the remapped mass fluxes carry q reconstructed at each swept
+    /// region's centroid, so sum(rho V q) is conserved and a uniform q stays
+    /// uniform.
+    void
+    remap_specific(const std::vector<double> &density,
+                   const std::vector<double> &q,
+                   std::vector<double> &      q_new,
+                   Reconstruction             reconstruction) const;
+
     const std::vector<RegionMoments<dim>> &
     old_cells() const
     {
@@ -75,6 +85,19 @@ namespace shism
   private:
     std::vector<dealii::Tensor<1, dim>>
     gradients(const std::vector<double> &average, bool limited) const;
+
+    /// Per face, the integral of the donor's reconstruction of the density
+    /// u over the swept region (into cells[0] when positive).
+    std::vector<double>
+    face_fluxes(const std::vector<double> &u, Reconstruction reconstruction) const;
+
+    /// The cell a face's swept region belonged to (-1: outside).
+    int
+    donor(const unsigned int f) const
+    {
+      return swept[f].volume > 0. ? topology.faces[f].cells[1] :
+                                    topology.faces[f].cells[0];
+    }
 
     const RemapTopology<dim> &      topology;
     const bool                      axisymmetric;
