@@ -184,6 +184,21 @@ contact_test(contact_taylor_bar_anvil
   compare-extent ${CONTACT}/taylor-bar-anvil.prm
   ${CMAKE_CURRENT_SOURCE_DIR}/prm/taylor-bar-level-2.prm --body rod --axis 1 --tol 0.01)
 
+# The stability matrix (doc/stability.md; ctest -L stability): scenes that
+# push an operator to its limits, each with asserted outcomes. Rows so far:
+# stiff contact.
+contact_test(stability_contact_tight_tolerance
+  stability ${CMAKE_SOURCE_DIR}/prm/stability/contact-tight-tolerance.prm --pair impact
+  --iterative --max-energy-error 1e-12)
+contact_test(stability_contact_stiff_penalty
+  stability ${CONTACT}/bars-colliding-stiff-penalty.prm --pair impact
+  --max-energy-error 1e-12)
+contact_test(stability_contact_grazing
+  stability ${CMAKE_SOURCE_DIR}/prm/stability/contact-grazing.prm --pair graze
+  --iterative --max-energy-error 1e-12 --min-contact-changes 3)
+set_tests_properties(stability_contact_tight_tolerance stability_contact_stiff_penalty
+  stability_contact_grazing PROPERTIES LABELS stability)
+
 # An unstable run stops with a diagnostic and keeps the last good state
 shism_test(unstable_run_stops
   failure ${CMAKE_CURRENT_SOURCE_DIR}/prm/crushed-block.prm
