@@ -60,7 +60,7 @@ namespace shism
     while (stats.sweeps < max_sweeps)
       {
         ++stats.sweeps;
-        double change = 0.;
+        double slip_change = 0.;
         for (unsigned int j = 0; j < constraints.size(); ++j)
           {
             auto &c = constraints[j];
@@ -70,15 +70,27 @@ namespace shism
               c.gap + dt * (c.velocity(v, c.normal) - velocity0[j]);
             const double impulse =
               std::max(0., c.normal_impulse - g / (dt * compliance[j]));
-            const double delta = impulse - c.normal_impulse;
-            c.apply(v, inverse_mass, c.normal, delta);
+            c.apply(v, inverse_mass, c.normal, impulse - c.normal_impulse);
             c.normal_impulse = impulse;
-            change = std::max(change, std::abs(delta) * compliance[j] * dt / c.tolerance);
             if (c.friction > 0.)
-              change = std::max(change, friction_update(c, v, inverse_mass, dt));
+              slip_change = std::max(slip_change, friction_update(c, v, inverse_mass, dt));
           }
-        stats.last_change = change;
-        if (change <= sweep_tolerance)
+        // The normal rows have converged when the linearized
+        // complementarity conditions hold to the sweep tolerance: no
+        // penetration, and no gap where an impulse pushes. (A change-based
+        // test never settles where rows are nearly dependent, as in
+        // two-pass contact: their impulses can drift with the gaps closed.)
+        double residual = 0.;
+        for (unsigned int j = 0; j < constraints.size(); ++j)
+          {
+            const auto &c = constraints[j];
+            if (!(compliance[j] > 0.))
+              continue;
+            const double g = c.gap + dt * (c.velocity(v, c.normal) - velocity0[j]);
+            residual = std::max(residual, std::max(-g, c.normal_impulse > 0. ? g : 0.) / c.tolerance);
+          }
+        stats.last_change = std::max(residual, slip_change);
+        if (stats.last_change <= sweep_tolerance)
           {
             stats.converged = true;
             break;

@@ -22,15 +22,18 @@ namespace shism
     {
       unsigned int sweeps    = 0;
       bool         converged = true;
-      /// largest change of a gap (or a slip distance) in the last sweep,
+      /// after the last sweep, the largest violation of the linearized
+      /// complementarity conditions (a penetration, or a gap where an
+      /// impulse pushes) or change of a slip distance in that sweep,
       /// relative to the constraint's tolerance
       double last_change = 0.;
     };
 
     /// Iterative projection: projected Gauss-Seidel on G M^-1 G^T for the
     /// impulses that make every linearized end-of-step gap >= 0 (and, with
-    /// friction, the sliding velocity zero where the cone allows), until a
-    /// sweep changes no gap by more than `sweep_tolerance` times the
+    /// friction, the sliding velocity zero where the cone allows), until the
+    /// linearized gaps satisfy the complementarity conditions and a sweep
+    /// changes no slip distance, both to `sweep_tolerance` times the
     /// constraint's tolerance, or `max_sweeps`.
     static Statistics
     project(std::vector<ContactConstraint<dim>> &constraints,
