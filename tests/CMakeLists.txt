@@ -184,6 +184,16 @@ contact_test(contact_taylor_bar_anvil
   compare-extent ${CONTACT}/taylor-bar-anvil.prm
   ${CMAKE_CURRENT_SOURCE_DIR}/prm/taylor-bar-level-2.prm --body rod --axis 1 --tol 0.01)
 
+# ALE body, Eulerian mesh motion (doc/ale.md): the elastic wave remapped
+# every step keeps second order; a large pulse moving the material through
+# the mesh conserves mass, momentum and the energy balance to round-off
+shism_test(ale_elastic_bar_eulerian_convergence
+  convergence ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian.prm --levels 5 --min-rate 1.9)
+add_test(NAME ale_elastic_bar_eulerian_conservation
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  conservation ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian-large.prm --tol 1e-12
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+
 # The stability matrix (doc/stability.md; ctest -L stability): scenes that
 # push an operator to its limits, each with asserted outcomes. Rows so far:
 # stiff contact.

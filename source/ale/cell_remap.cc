@@ -64,6 +64,21 @@ namespace shism
             cell_new[c] = hexahedron_moments(p_new);
           }
       }
+    // the least-squares matrices of the gradients (geometry only)
+    least_squares_inverse.assign(n_cells, Tensor<2, dim>());
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        const Point<dim> xc(cell_old[c].moment / cell_old[c].volume);
+        Tensor<2, dim>   A;
+        for (const unsigned int n : topology.vertex_neighbours[c])
+          {
+            const Tensor<1, dim> d = cell_old[n].moment / cell_old[n].volume - xc;
+            A += outer_product(d, d);
+          }
+        // too few neighbours for a fit: no gradient (first order)
+        if (std::abs(determinant(A)) > 1e-30 * std::pow(trace(A), dim))
+          least_squares_inverse[c] = invert(A);
+      }
     // the swept region of each face, positive when the face moves along
     // its normal (out of cells[0]: cells[0] grows)
     swept.resize(topology.faces.size());
@@ -119,16 +134,10 @@ namespace shism
       {
         // least squares over the vertex neighbours: exact for linear fields
         const Point<dim> xc(cell_old[c].moment / cell_old[c].volume);
-        Tensor<2, dim>   A;
         Tensor<1, dim>   b;
         for (const unsigned int n : topology.vertex_neighbours[c])
-          {
-            const Tensor<1, dim> d = cell_old[n].moment / cell_old[n].volume - xc;
-            A += outer_product(d, d);
-            b += (u[n] - u[c]) * d;
-          }
-        if (std::abs(determinant(A)) > 1e-30 * std::pow(trace(A), dim))
-          grad[c] = invert(A) * b;
+          b += (u[n] - u[c]) * (cell_old[n].moment / cell_old[n].volume - xc);
+        grad[c] = least_squares_inverse[c] * b;
       }
     if (!limited)
       return grad;
@@ -193,45 +202,66 @@ namespace shism
                                 std::vector<double> &      u_new,
                                 const Reconstruction       reconstruction) const
   {
-    const unsigned int  n_cells = cell_old.size();
-    const auto          flux    = face_fluxes(u, reconstruction);
-    std::vector<double> amount(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      amount[c] = u[c] * cell_old[c].volume;
-    last_outflow = 0.;
-    for (unsigned int f = 0; f < topology.faces.size(); ++f)
-      {
-        const auto &face = topology.faces[f];
-        amount[face.cells[0]] += flux[f];
-        if (face.cells[1] >= 0)
-          amount[face.cells[1]] -= flux[f];
-        else
-          last_outflow -= flux[f];
-      }
-    u_new.resize(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      u_new[c] = amount[c] / cell_new[c].volume;
+    std::vector<double> amount, amount_new;
+    transport(u, reconstruction, amount, amount_new);
+    u_new.resize(amount.size());
+    for (unsigned int c = 0; c < amount.size(); ++c)
+      u_new[c] = amount_new[c] / cell_new[c].volume;
   }
 
   template <int dim>
   void
-  CellRemap<dim>::remap_specific(const std::vector<double> &density,
-                                 const std::vector<double> &q,
+  CellRemap<dim>::remap_mass(const std::vector<double> &density,
+                             std::vector<double> &      density_new,
+                             const Reconstruction       reconstruction)
+  {
+    mass_flux = transport(density, reconstruction, mass_old, mass_new);
+    density_new.resize(mass_old.size());
+    for (unsigned int c = 0; c < mass_old.size(); ++c)
+      density_new[c] = mass_new[c] / cell_new[c].volume;
+  }
+
+  template <int dim>
+  std::vector<double>
+  CellRemap<dim>::transport(const std::vector<double> &u,
+                            const Reconstruction       reconstruction,
+                            std::vector<double> &      amount_old,
+                            std::vector<double> &      amount_new) const
+  {
+    const unsigned int n_cells = cell_old.size();
+    auto               flux    = face_fluxes(u, reconstruction);
+    amount_old.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      amount_old[c] = u[c] * cell_old[c].volume;
+    amount_new   = amount_old;
+    last_outflow = 0.;
+    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+      {
+        const auto &face = topology.faces[f];
+        amount_new[face.cells[0]] += flux[f];
+        if (face.cells[1] >= 0)
+          amount_new[face.cells[1]] -= flux[f];
+        else
+          last_outflow -= flux[f];
+      }
+    return flux;
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_specific(const std::vector<double> &q,
                                  std::vector<double> &      q_new,
                                  const Reconstruction       reconstruction) const
   {
     const unsigned int n_cells = cell_old.size();
-    const auto         mass_flux = face_fluxes(density, reconstruction);
     const auto         grad =
       reconstruction == Reconstruction::first_order ?
         std::vector<Tensor<1, dim>>(n_cells) :
         gradients(q, reconstruction == Reconstruction::limited_linear);
-    std::vector<double> mass(n_cells), amount(n_cells);
+    std::vector<double> amount(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        mass[c]   = density[c] * cell_old[c].volume;
-        amount[c] = mass[c] * q[c];
-      }
+      amount[c] = mass_old[c] * q[c];
+    last_outflow = 0.;
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
         const int donor = this->donor(f);
@@ -245,17 +275,15 @@ namespace shism
           qf += grad[donor] * (s.moment / s.volume -
                                cell_old[donor].moment / cell_old[donor].volume);
         const auto &face = topology.faces[f];
-        for (const int side : {0, 1})
-          if (face.cells[side] >= 0)
-            {
-              const double sign = side == 0 ? 1. : -1.;
-              mass[face.cells[side]] += sign * mass_flux[f];
-              amount[face.cells[side]] += sign * mass_flux[f] * qf;
-            }
+        amount[face.cells[0]] += mass_flux[f] * qf;
+        if (face.cells[1] >= 0)
+          amount[face.cells[1]] -= mass_flux[f] * qf;
+        else
+          last_outflow -= mass_flux[f] * qf;
       }
     q_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      q_new[c] = mass[c] > 0. ? amount[c] / mass[c] : q[c];
+      q_new[c] = mass_new[c] > 0. ? amount[c] / mass_new[c] : q[c];
   }
 
   template class CellRemap<2>;

@@ -472,9 +472,11 @@ namespace shism
                   energy_scale > 0. ?
                     (l.balance() - initial.balance()) / energy_scale :
                     0.;
+                // mass remapped out of an Eulerian mesh is booked, not lost
                 const double mass_error =
-                  initial.mass > 0. ? (l.mass - initial.mass) / initial.mass :
-                                      0.;
+                  initial.mass > 0. ?
+                    (l.mass + l.outflow_mass - initial.mass) / initial.mass :
+                    0.;
                 double penetration_ratio = 0.;
                 for (auto &contact : contacts)
                   {

@@ -10,8 +10,9 @@ namespace shism
       return;
     out.open(filename);
     out << "step,time,dt,kinetic,internal,hourglass,viscous,damping,"
-           "external_work,contact_work,energy_error,momentum_x,momentum_y,"
-           "momentum_z,mass,mass_error,penetration_ratio\n";
+           "external_work,contact_work,remap_dissipation,outflow_energy,"
+           "energy_error,momentum_x,momentum_y,momentum_z,mass,outflow_mass,"
+           "mass_error,penetration_ratio\n";
   }
 
   void
@@ -28,8 +29,10 @@ namespace shism
     out << step << std::setprecision(12) << std::scientific << ',' << time << ','
         << dt << ',' << l.kinetic << ',' << l.internal << ',' << l.hourglass
         << ',' << l.viscous << ',' << l.damping << ',' << l.external_work << ','
-        << l.contact_work << ',' << energy_error << ',' << l.momentum[0] << ',' << l.momentum[1] << ','
-        << l.momentum[2] << ',' << l.mass << ',' << mass_error << ','
+        << l.contact_work << ',' << l.remap_dissipation << ','
+        << l.outflow_energy << ',' << energy_error << ',' << l.momentum[0] << ',' << l.momentum[1] << ','
+        << l.momentum[2] << ',' << l.mass << ',' << l.outflow_mass << ','
+        << mass_error << ','
         << penetration_ratio << '\n';
     out.unsetf(std::ios::floatfield);
   }

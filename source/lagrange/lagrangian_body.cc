@@ -88,6 +88,24 @@ namespace shism
                       "Mass-proportional velocity damping alpha, 1/s, >= 0 "
                       "(dynamic relaxation to a static state); 0 = off.");
     prm.leave_subsection();
+    prm.enter_subsection("ALE");
+    prm.declare_entry("Mesh motion",
+                      "lagrangian",
+                      Patterns::Selection("lagrangian|eulerian"),
+                      "lagrangian: the mesh moves with the material; "
+                      "eulerian: after the Lagrangian step the nodes return to "
+                      "their reference positions and the state is remapped "
+                      "(flux form, doc/ale.md). One MPI rank so far.");
+    prm.declare_entry("Remap interval",
+                      "1",
+                      Patterns::Integer(1),
+                      "Steps between remaps.");
+    prm.declare_entry("Reconstruction",
+                      "limited linear",
+                      Patterns::Selection("limited linear|linear|first order"),
+                      "Cell reconstruction of the remap: piecewise linear with "
+                      "the Barth-Jespersen limiter, unlimited, or constant.");
+    prm.leave_subsection();
   }
 
   template <int dim>
@@ -148,6 +166,21 @@ namespace shism
     hourglass_coefficient = prm.get_double("Hourglass coefficient");
     damping               = prm.get_double("Damping");
     prm.leave_subsection();
+    prm.enter_subsection("ALE");
+    eulerian       = prm.get("Mesh motion") == "eulerian";
+    remap_interval = prm.get_integer("Remap interval");
+    const std::string reconstruction = prm.get("Reconstruction");
+    remap_reconstruction =
+      reconstruction == "linear"      ? CellRemap<dim>::Reconstruction::linear :
+      reconstruction == "first order" ? CellRemap<dim>::Reconstruction::first_order :
+                                        CellRemap<dim>::Reconstruction::limited_linear;
+    prm.leave_subsection();
+    if (eulerian && Utilities::MPI::n_mpi_processes(communicator) > 1)
+      throw InputError::for_entry(context.file,
+                                  context.section + "/ALE",
+                                  "Mesh motion",
+                                  "the Eulerian remap runs on one MPI rank so far",
+                                  "lagrangian, or eulerian on one rank");
   }
 
   template <int dim>
@@ -324,6 +357,12 @@ namespace shism
     if (deposit_energy > 0.)
       deposit_initial_energy();
     material->initialize(state);
+    if (eulerian)
+      {
+        remap_topology = RemapTopology<dim>::build(dof_handler, partitioner);
+        cell_remap     = std::make_unique<CellRemap<dim>>(remap_topology, axisymmetric);
+        steps_since_remap = 0;
+      }
 
     // boundary lists
     zero_velocity_dofs.clear();
@@ -453,7 +492,7 @@ namespace shism
     // initial forces and time step; the rate of deformation of the initial
     // velocity enters the viscous part of the first stable step
     hourglass_work = viscous_work = damping_work = external_work =
-      contact_work = 0.;
+      contact_work = remap_dissipation = outflow_energy = outflow_mass = 0.;
     if (axisymmetric)
       {
         compute_kinematics<true>(0.);
@@ -1018,6 +1057,12 @@ namespace shism
           }
         throw SimulationFailure(detail);
       }
+    if (eulerian && ++steps_since_remap == remap_interval)
+      {
+        TimerOutput::Scope scope(timer, "step - remap");
+        remap_to_reference(t + dt);
+        steps_since_remap = 0;
+      }
   }
 
   template <int dim>
@@ -1208,7 +1253,10 @@ namespace shism
     l.damping       = damping_work;
     l.external_work = external_work;
     l.contact_work  = contact_work;
-    double values[10] = {l.contact_work,
+    double values[13] = {l.contact_work,
+                        remap_dissipation,
+                        outflow_energy,
+                        outflow_mass,
                         l.kinetic,
                         l.internal,
                         l.hourglass,
@@ -1219,13 +1267,16 @@ namespace shism
                         l.momentum[1],
                         l.momentum[2]};
     double mass_sum  = Utilities::MPI::sum(l.mass, communicator);
-    double sums[10];
-    Utilities::MPI::sum(ArrayView<const double>(values, 10),
+    double sums[13];
+    Utilities::MPI::sum(ArrayView<const double>(values, 13),
                         communicator,
-                        ArrayView<double>(sums, 10));
+                        ArrayView<double>(sums, 13));
     EnergyLedger g;
-    g.contact_work  = sums[0];
-    std::copy(sums + 1, sums + 10, values);
+    g.contact_work      = sums[0];
+    g.remap_dissipation = sums[1];
+    g.outflow_energy    = sums[2];
+    g.outflow_mass      = sums[3];
+    std::copy(sums + 4, sums + 13, values);
     g.kinetic       = values[0];
     g.internal      = values[1];
     g.hourglass     = values[2];

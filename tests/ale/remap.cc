@@ -164,15 +164,15 @@ namespace
             rho.push_back(1. + std::exp(-10. * x.norm_square()));
             q.push_back(2.5 + std::sin(7. * x[0]));
           }
-        remap.remap_density(rho, rho_new, CellRemap<dim>::Reconstruction::limited_linear);
+        remap.remap_mass(rho, rho_new, CellRemap<dim>::Reconstruction::limited_linear);
         std::vector<double> q_uniform(q.size(), 2.5);
-        remap.remap_specific(rho, q_uniform, q_new, CellRemap<dim>::Reconstruction::limited_linear);
+        remap.remap_specific(q_uniform, q_new, CellRemap<dim>::Reconstruction::limited_linear);
         double q_deviation = 0.;
         for (const double v : q_new)
           q_deviation = std::max(q_deviation, std::abs(v / 2.5 - 1.));
         unit_check::check(what + "uniform specific field on a varying density, largest relative change",
                           q_deviation, 0., 1e-13);
-        remap.remap_specific(rho, q, q_new, CellRemap<dim>::Reconstruction::limited_linear);
+        remap.remap_specific(q, q_new, CellRemap<dim>::Reconstruction::limited_linear);
         double before = 0., after = 0.;
         for (unsigned int c = 0; c < q.size(); ++c)
           {
@@ -279,8 +279,8 @@ namespace
             q0 = q;
           }
         std::vector<double> u_new, q_new;
-        remap.remap_density(u, u_new, CellRemap<2>::Reconstruction::limited_linear);
-        remap.remap_specific(u, q, q_new, CellRemap<2>::Reconstruction::limited_linear);
+        remap.remap_mass(u, u_new, CellRemap<2>::Reconstruction::limited_linear);
+        remap.remap_specific(q, q_new, CellRemap<2>::Reconstruction::limited_linear);
         u     = u_new;
         q     = q_new;
         x_old = x_new;

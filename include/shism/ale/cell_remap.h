@@ -49,13 +49,19 @@ namespace shism
                   std::vector<double> &      new_average,
                   Reconstruction             reconstruction) const;
 
-    /// New cell values of a specific (per-mass) field q carried by the
-    /// density: the remapped mass fluxes carry q reconstructed at each swept
-    /// region's centroid, so sum(rho V q) is conserved and a uniform q stays
-    /// uniform.
+    /// Remap the mass: the new densities, and the mass fluxes that
+    /// remap_specific() then uses.
     void
-    remap_specific(const std::vector<double> &density,
-                   const std::vector<double> &q,
+    remap_mass(const std::vector<double> &density,
+               std::vector<double> &      density_new,
+               Reconstruction             reconstruction);
+
+    /// New cell values of a specific (per-mass) field q carried by the mass
+    /// of the last remap_mass(): each mass flux carries q reconstructed at
+    /// its swept region's centroid, so sum(rho V q) is conserved and a
+    /// uniform q stays uniform.
+    void
+    remap_specific(const std::vector<double> &q,
                    std::vector<double> &      q_new,
                    Reconstruction             reconstruction) const;
 
@@ -75,7 +81,9 @@ namespace shism
     double
     geometric_conservation_residual() const;
 
-    /// What left through the boundary in the last remap_density().
+    /// What left through the boundary in the last remap_density() or
+    /// remap_mass() (the amount of the density), or remap_specific() (the
+    /// amount of mass times q).
     double
     outflow() const
     {
@@ -91,6 +99,14 @@ namespace shism
     std::vector<double>
     face_fluxes(const std::vector<double> &u, Reconstruction reconstruction) const;
 
+    /// The amounts (u V) of the density u before and after the remap;
+    /// returns the face fluxes.
+    std::vector<double>
+    transport(const std::vector<double> &u,
+              Reconstruction             reconstruction,
+              std::vector<double> &      amount_old,
+              std::vector<double> &      amount_new) const;
+
     /// The cell a face's swept region belonged to (-1: outside).
     int
     donor(const unsigned int f) const
@@ -102,8 +118,12 @@ namespace shism
     const RemapTopology<dim> &      topology;
     const bool                      axisymmetric;
     std::vector<RegionMoments<dim>> cell_old, cell_new, swept;
+    std::vector<dealii::Tensor<2, dim>> least_squares_inverse;
     /// old vertex positions of each cell (the limiter's evaluation points)
     std::vector<std::array<dealii::Point<dim>, 1u << dim>> cell_vertices;
     mutable double last_outflow = 0.;
+    /// of the last remap_mass(): per face the mass flux, per cell the old
+    /// and the new mass
+    std::vector<double> mass_flux, mass_old, mass_new;
   };
 } // namespace shism

@@ -15,6 +15,9 @@ namespace shism
     double                damping  = 0.;
     double                external_work = 0.;
     double                contact_work  = 0.; ///< of contact forces on the bodies
+    double                remap_dissipation = 0.; ///< kinetic energy lost in remaps
+    double                outflow_energy = 0.; ///< internal energy remapped out of the mesh
+    double                outflow_mass   = 0.; ///< mass remapped out of the mesh
     std::array<double, 3> momentum{{0., 0., 0.}};
     double                mass = 0.;
 
@@ -25,8 +28,8 @@ namespace shism
     double
     balance() const
     {
-      return kinetic + internal + hourglass + damping - external_work -
-             contact_work;
+      return kinetic + internal + hourglass + damping + remap_dissipation +
+             outflow_energy - external_work - contact_work;
     }
 
     EnergyLedger &
@@ -39,6 +42,9 @@ namespace shism
       damping += other.damping;
       external_work += other.external_work;
       contact_work += other.contact_work;
+      remap_dissipation += other.remap_dissipation;
+      outflow_energy += other.outflow_energy;
+      outflow_mass += other.outflow_mass;
       for (unsigned int d = 0; d < 3; ++d)
         momentum[d] += other.momentum[d];
       mass += other.mass;

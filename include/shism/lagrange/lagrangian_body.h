@@ -13,6 +13,8 @@
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/la_parallel_vector.h>
 
+#include <shism/ale/cell_remap.h>
+#include <shism/ale/remap_topology.h>
 #include <shism/base/geometry.h>
 #include <shism/contact/surface_extract.h>
 #include <shism/lagrange/boundary_conditions.h>
@@ -239,6 +241,11 @@ namespace shism
     void
     update_artificial_viscosity(double dt);
 
+    /// Eulerian mesh motion: move the nodes back to their reference
+    /// positions and remap the state onto them (lagrangian_body_remap.cc).
+    void
+    remap_to_reference(double t);
+
     void
     deposit_initial_energy();
     void
@@ -264,6 +271,10 @@ namespace shism
     double quadratic_viscosity;
     double hourglass_coefficient;
     double damping;
+    bool   eulerian = false;
+    unsigned int remap_interval = 1;
+    typename CellRemap<dim>::Reconstruction remap_reconstruction =
+      CellRemap<dim>::Reconstruction::limited_linear;
     double deposit_energy;
     double deposit_radius;
     std::unique_ptr<dealii::FunctionParser<dim>> deposit_distance;
@@ -306,6 +317,11 @@ namespace shism
     std::vector<double> characteristic_length;
     double            local_time_step = 0.;
 
+    // the remap of an Eulerian body
+    RemapTopology<dim>               remap_topology;
+    std::unique_ptr<CellRemap<dim>>  cell_remap;
+    unsigned int                     steps_since_remap = 0;
+
     // last good state, restored when a step fails
     VectorType saved_position, saved_velocity, saved_force;
     CellState  saved_state;
@@ -316,5 +332,8 @@ namespace shism
     double damping_work   = 0.;
     double external_work  = 0.;
     double contact_work   = 0.;
+    double remap_dissipation = 0.;
+    double outflow_energy    = 0.;
+    double outflow_mass      = 0.;
   };
 } // namespace shism

@@ -1,0 +1,129 @@
+#include <shism/lagrange/lagrangian_body.h>
+#include <shism/lagrange/q1_geometry.h>
+
+namespace shism
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::remap_to_reference(const double t)
+  {
+    const unsigned int n_cells      = state.size();
+    const unsigned int n_owned      = inverse_mass.size();
+    const bool         axisymmetric = geometry == Geometry::axisymmetric;
+    const auto         r            = remap_reconstruction;
+    cell_remap->set_motion(position.begin(), reference_position.begin());
+    const auto &old_cells = cell_remap->old_cells();
+    const auto &new_cells = cell_remap->new_cells();
+
+    // mass, then the specific fields it carries (doc/ale.md)
+    std::vector<double> density(n_cells), density_new;
+    for (unsigned int c = 0; c < n_cells; ++c)
+      density[c] = state.mass[c] / old_cells[c].volume;
+    cell_remap->remap_mass(density, density_new, r);
+    outflow_mass += cell_remap->outflow();
+    std::vector<double> field(n_cells), field_new;
+    auto carry = [&](auto get, auto set) {
+      for (unsigned int c = 0; c < n_cells; ++c)
+        field[c] = get(c);
+      cell_remap->remap_specific(field, field_new, r);
+      for (unsigned int c = 0; c < n_cells; ++c)
+        set(c, field_new[c]);
+    };
+    carry([&](unsigned int c) { return state.specific_internal_energy[c]; },
+          [&](unsigned int c, double v) { state.specific_internal_energy[c] = v; });
+    outflow_energy += cell_remap->outflow();
+    for (unsigned int i = 0; i < 3; ++i)
+      for (unsigned int j = i; j < 3; ++j)
+        if (dim == 3 || i == j || j < 2) // in 2D the xz and yz stresses vanish
+          carry([&](unsigned int c) { return state.stress[c][i][j]; },
+                [&](unsigned int c, double v) { state.stress[c][i][j] = v; });
+    for (unsigned int h = 0; h < state.n_history; ++h)
+      carry([&](unsigned int c) { return state.history_of(c)[h]; },
+            [&](unsigned int c, double v) { state.history_of(c)[h] = v; });
+
+    // Momentum. The cell velocity u_c = sum_k w_ck v_k (lumped-mass
+    // weights) is remapped as a specific field; the nodes then take the
+    // change of their cells' velocities, weighted by the new corner masses:
+    //   m'_k v'_k = m'_k v_k + sum_c w'_ck M'_c (u'_c - sum_j w'_cj v_j).
+    // This conserves momentum exactly and leaves the velocities alone when
+    // the mesh does not move.
+    std::vector<std::array<double, 1u << dim>> w_old(n_cells), w_new(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        double x[n_vertices][dim];
+        gather(c, position, x);
+        w_old[c] = lumped_mass_fractions<dim>(x, axisymmetric);
+        gather(c, reference_position, x);
+        w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
+      }
+    double kinetic_before = 0.;
+    for (unsigned int i = 0; i < n_owned; ++i)
+      kinetic_before += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
+
+    std::vector<double> new_mass(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      new_mass[c] = density_new[c] * new_cells[c].volume;
+    VectorType momentum_change;
+    momentum_change.reinit(velocity);
+    mass = 0.;
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        std::vector<double> u_old(n_cells), u_new;
+        for (unsigned int c = 0; c < n_cells; ++c)
+          {
+            double v[n_vertices][dim];
+            gather(c, velocity, v);
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              u_old[c] += w_old[c][k] * v[k][d];
+          }
+        cell_remap->remap_specific(u_old, u_new, r);
+        for (unsigned int c = 0; c < n_cells; ++c)
+          {
+            double v[n_vertices][dim], here = 0.;
+            gather(c, velocity, v);
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              here += w_new[c][k] * v[k][d];
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              {
+                const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
+                momentum_change.local_element(dof) +=
+                  w_new[c][k] * new_mass[c] * (u_new[c] - here);
+                mass.local_element(dof) += w_new[c][k] * new_mass[c];
+              }
+          }
+      }
+    condense_and_compress(mass);
+    condense_and_compress(momentum_change);
+    double kinetic_after = 0.;
+    for (unsigned int i = 0; i < n_owned; ++i)
+      {
+        const double m  = mass.local_element(i);
+        inverse_mass[i] = !is_constrained[i] && m > 0. ? 1. / m : 0.;
+        if (inverse_mass[i] > 0. && !velocity_is_set[i])
+          velocity.local_element(i) += momentum_change.local_element(i) * inverse_mass[i];
+        kinetic_after += 0.5 * m * std::pow(velocity.local_element(i), 2);
+      }
+    // the kinetic energy lost, including what left with outflowing mass
+    remap_dissipation += kinetic_before - kinetic_after;
+    velocity.update_ghost_values();
+    distribute_constraints(velocity);
+
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        state.mass[c]    = new_mass[c];
+        state.volume[c]  = new_cells[c].volume;
+        state.density[c] = density_new[c];
+      }
+    position = reference_position;
+    // the forces of the next step's first kick, on the new mesh
+    if (axisymmetric)
+      compute_forces<true>(t);
+    else
+      compute_forces<false>(t);
+  }
+
+  template class LagrangianBody<2>;
+  template class LagrangianBody<3>;
+} // namespace shism
