@@ -189,6 +189,9 @@ contact_test(contact_taylor_bar_anvil
 # the mesh conserves mass, momentum and the energy balance to round-off
 shism_test(ale_elastic_bar_eulerian_convergence
   convergence ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian.prm --levels 5 --min-rate 1.9)
+shism_test(ale_eulerian_cell_emptied_stops
+  failure ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian-emptying.prm
+  --expect "run stopped at step [0-9]+, t = .*cell emptied by the remap at x = .*material has left the Eulerian mesh")
 add_test(NAME ale_elastic_bar_eulerian_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian-large.prm --tol 1e-12

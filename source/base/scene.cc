@@ -522,8 +522,10 @@ namespace shism
         write_fields(output_counter, t, "-last-good");
         std::ostringstream msg;
         msg << "shism: run stopped at step " << step + 1 << ", t = " << t
-            << " s (dt = " << dt << " s): " << failure.what()
-            << "\n  last good state written to " << output_directory << "/*-last-good*";
+            << " s (dt = " << dt << " s): " << failure.what();
+        if (write_vtu)
+          msg << "\n  last good state written to " << output_directory
+              << "/*-last-good*";
         throw SimulationFailure(msg.str());
       }
     result.wall_seconds = seconds_since(start);

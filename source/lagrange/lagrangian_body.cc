@@ -360,6 +360,7 @@ namespace shism
     if (eulerian)
       {
         remap_topology = RemapTopology<dim>::build(dof_handler, partitioner);
+        initial_cell_mass = state.mass;
         cell_remap     = std::make_unique<CellRemap<dim>>(remap_topology, axisymmetric);
         steps_since_remap = 0;
       }

@@ -64,7 +64,24 @@ namespace shism
 
     std::vector<double> new_mass(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      new_mass[c] = density_new[c] * new_cells[c].volume;
+      {
+        new_mass[c] = density_new[c] * new_cells[c].volume;
+        // Without void, a cell the material leaves is not emptied but
+        // filled by stretched material, and its time step collapses as it
+        // empties. A solid does not halve its density: below half its
+        // initial mass the cell is taken as left, and the run stops with a
+        // diagnostic.
+        if (!(new_mass[c] >= 0.5 * initial_cell_mass[c]))
+          {
+            Point<dim> centre(new_cells[c].moment / new_cells[c].volume);
+            fail("cell emptied by the remap",
+                 centre,
+                 "mass " + Utilities::to_string(new_mass[c]) + " of " +
+                   Utilities::to_string(initial_cell_mass[c]) +
+                   " kg: the material has left the Eulerian mesh there (void "
+                   "and mixed cells are not supported yet)");
+          }
+      }
     VectorType momentum_change;
     momentum_change.reinit(velocity);
     mass = 0.;

@@ -321,6 +321,7 @@ namespace shism
     RemapTopology<dim>               remap_topology;
     std::unique_ptr<CellRemap<dim>>  cell_remap;
     unsigned int                     steps_since_remap = 0;
+    std::vector<double>              initial_cell_mass;
 
     // last good state, restored when a step fails
     VectorType saved_position, saved_velocity, saved_force;
