@@ -3,6 +3,7 @@
 #include <deal.II/grid/grid_tools.h>
 
 #include <shism/ale/remap_topology.h>
+#include <shism/mesh/face_orientation.h>
 
 #include <algorithm>
 #include <map>
@@ -69,21 +70,8 @@ namespace shism
               face.vertices[k] =
                 vertex_dofs(GeometryInfo<dim>::face_to_cell_vertices(f, k));
             // outward of cell c in the reference configuration
-            const Point<dim> centre = cell->center();
-            const Point<dim> fc     = cell->face(f)->center();
-            Tensor<1, dim>   n;
-            const auto       x = [&](const unsigned int k) {
-              return cell->vertex(GeometryInfo<dim>::face_to_cell_vertices(f, k));
-            };
-            if constexpr (dim == 2)
-              {
-                n[0] = x(1)[1] - x(0)[1];
-                n[1] = x(0)[0] - x(1)[0];
-              }
-            else
-              n = cross_product_3d(x(3) - x(0), x(2) - x(1));
-            if (n * (fc - centre) < 0.)
-              std::swap(face.vertices[1], face.vertices[dim == 2 ? 0 : 2]);
+            if (face_points_inward(cell, f))
+              std::swap(face.vertices[1], face.vertices[face_swap_vertex<dim>]);
             t.faces.push_back(face);
           }
       }

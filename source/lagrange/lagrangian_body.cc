@@ -16,6 +16,7 @@
 #include <shism/base/simulation_failure.h>
 #include <shism/lagrange/lagrangian_body.h>
 #include <shism/lagrange/q1_geometry.h>
+#include <shism/mesh/face_orientation.h>
 
 #include <cmath>
 #include <limits>
@@ -1148,32 +1149,12 @@ namespace shism
             if (!cell->is_locally_owned())
               continue;
             // orient the face outward in the reference configuration
-            const Point<dim> c  = cell->center();
-            const Point<dim> fc = cell->face(f)->center();
-            const unsigned int v0 = GeometryInfo<dim>::face_to_cell_vertices(f, 0);
-            const unsigned int v1 = GeometryInfo<dim>::face_to_cell_vertices(f, 1);
-            Tensor<1, dim> n;
-            if constexpr (dim == 2)
+            if (face_points_inward(cell, f))
               {
-                const Point<dim> a = cell->vertex(v0), b = cell->vertex(v1);
-                n[0] = b[1] - a[1];
-                n[1] = a[0] - b[0];
+                std::swap(face.vertices[1], face.vertices[face_swap_vertex<dim>]);
+                std::swap(face.vertex_ids[1], face.vertex_ids[face_swap_vertex<dim>]);
               }
-            else
-              {
-                const unsigned int v2 =
-                  GeometryInfo<dim>::face_to_cell_vertices(f, 2);
-                const unsigned int v3 =
-                  GeometryInfo<dim>::face_to_cell_vertices(f, 3);
-                n = cross_product_3d(cell->vertex(v3) - cell->vertex(v0),
-                                     cell->vertex(v2) - cell->vertex(v1));
-              }
-            if (n * (fc - c) < 0.)
-              {
-                std::swap(face.vertices[1], face.vertices[dim == 2 ? 0 : 2]);
-                std::swap(face.vertex_ids[1], face.vertex_ids[dim == 2 ? 0 : 2]);
-              }
-            face.reference_centre = fc;
+            face.reference_centre = cell->face(f)->center();
             out.faces.push_back(std::move(face));
           }
       }

@@ -85,31 +85,37 @@ namespace shism
     VectorType momentum_change;
     momentum_change.reinit(velocity);
     mass = 0.;
-    for (unsigned int d = 0; d < dim; ++d)
+    // per cell and component: the cell velocity with the old weights
+    // (remapped) and with the new ones (what the nodes have now)
+    std::vector<std::array<double, dim>> u_old(n_cells), u_here(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
       {
-        std::vector<double> u_old(n_cells), u_new;
-        for (unsigned int c = 0; c < n_cells; ++c)
+        double v[n_vertices][dim];
+        gather(c, velocity, v);
+        for (unsigned int d = 0; d < dim; ++d)
           {
-            double v[n_vertices][dim];
-            gather(c, velocity, v);
-            for (unsigned int k = 0; k < n_vertices; ++k)
-              u_old[c] += w_old[c][k] * v[k][d];
-          }
-        cell_remap->remap_specific(u_old, u_new, r);
-        for (unsigned int c = 0; c < n_cells; ++c)
-          {
-            double v[n_vertices][dim], here = 0.;
-            gather(c, velocity, v);
-            for (unsigned int k = 0; k < n_vertices; ++k)
-              here += w_new[c][k] * v[k][d];
+            u_old[c][d] = u_here[c][d] = 0.;
             for (unsigned int k = 0; k < n_vertices; ++k)
               {
-                const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
-                momentum_change.local_element(dof) +=
-                  w_new[c][k] * new_mass[c] * (u_new[c] - here);
-                mass.local_element(dof) += w_new[c][k] * new_mass[c];
+                u_old[c][d] += w_old[c][k] * v[k][d];
+                u_here[c][d] += w_new[c][k] * v[k][d];
               }
           }
+      }
+    for (unsigned int d = 0; d < dim; ++d)
+      {
+        std::vector<double> component(n_cells), u_new;
+        for (unsigned int c = 0; c < n_cells; ++c)
+          component[c] = u_old[c][d];
+        cell_remap->remap_specific(component, u_new, r);
+        for (unsigned int c = 0; c < n_cells; ++c)
+          for (unsigned int k = 0; k < n_vertices; ++k)
+            {
+              const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
+              momentum_change.local_element(dof) +=
+                w_new[c][k] * new_mass[c] * (u_new[c] - u_here[c][d]);
+              mass.local_element(dof) += w_new[c][k] * new_mass[c];
+            }
       }
     condense_and_compress(mass);
     condense_and_compress(momentum_change);
