@@ -196,6 +196,13 @@ add_test(NAME ale_elastic_bar_eulerian_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian-large.prm --tol 1e-12
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# void and mixed cells: a block advected 100.5 cells through void keeps its
+# mass and momentum, a sharp interface and its shape's centroid
+add_test(NAME ale_block_translation
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  translation ${CMAKE_SOURCE_DIR}/prm/ale/block-translation.prm --body block
+  --centroid 20 20 --velocity 0.5 0 --perimeter 80 --cell 1 --width 3
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The stability matrix (doc/stability.md; ctest -L stability): scenes that
 # push an operator to its limits, each with asserted outcomes. Rows so far:

@@ -4,10 +4,60 @@ ctest; prints the measured numbers and exits 1 when a bound is not met."""
 import argparse
 import csv
 import os
+import re
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check import fail, output_directory, run, summary_value  # noqa: E402
+
+
+def momentum_drift(history, axis):
+    """Largest change of the momentum along an axis, counting what the
+    remap carried out of the mesh, relative to the initial momentum."""
+    def total(r):
+        return float(r[f"momentum_{axis}"]) + float(r[f"outflow_momentum_{axis}"])
+    p0 = total(history[0])
+    return max(abs(total(r) - p0) for r in history) / abs(p0)
+
+
+def material_line(out, body):
+    """The summary's 'material of <body>' line as numbers."""
+    m = re.search(rf"material of {body}: volume = (\S+) m\^3, centroid = \(([^)]*)\) m, "
+                  rf"mixed cells = (\d+), volume fraction in \[(\S+), (\S+)\], velocity in (.*) m/s",
+                  out)
+    if not m:
+        fail(f"no material summary of {body} in the output")
+    ranges = [[float(v) for v in r.split(", ")] for r in re.findall(r"\[([^\]]*)\]", m.group(6))]
+    return {"volume": float(m.group(1)), "centroid": [float(v) for v in m.group(2).split()],
+            "mixed": int(m.group(3)), "phi": (float(m.group(4)), float(m.group(5))),
+            "velocity": ranges}
+
+
+def translation(args):
+    """A block of material translating through void on an Eulerian mesh:
+    mass and momentum exact, the interface at most `--width` cells wide,
+    the centroid where the shift puts it, no new velocity extrema."""
+    out = run([args.shism, args.scene])
+    with open(output_directory(args.scene) + "/history.csv") as f:
+        history = list(csv.DictReader(f))
+    mass = max(abs(float(r["mass_error"])) for r in history)
+    momentum = momentum_drift(history, "x")
+    m = material_line(out, args.body)
+    t = float(history[-1]["time"])
+    expected = [c + v * t for c, v in zip(args.centroid, args.velocity)]
+    shift = max(abs(a - b) for a, b in zip(m["centroid"], expected)) / args.cell
+    width = m["mixed"] / (args.perimeter / args.cell)
+    v_dev = max(max(abs(lo - v), abs(hi - v)) for (lo, hi), v in zip(m["velocity"], args.velocity))
+    print(f"mass {mass:.2e}, momentum {momentum:.2e}, centroid off by {shift:.2e} cells, "
+          f"{m['mixed']} mixed cells: interface {width:.2f} cells wide, volume fraction in "
+          f"[{m['phi'][0]}, {m['phi'][1]}], velocity off by at most {v_dev:.2e}")
+    for name, value, bound in (("mass", mass, 1e-12), ("momentum", momentum, 1e-12),
+                               ("centroid", shift, 0.1), ("interface width", width, args.width),
+                               ("velocity extrema", v_dev, 1e-12 * max(map(abs, args.velocity)))):
+        if not value <= bound:
+            fail(f"{name}: {value} > {bound}")
+    if not (m["phi"][0] >= 0. and m["phi"][1] <= 1.):
+        fail(f"volume fraction outside [0, 1]: {m['phi']}")
 
 
 def conservation(args):
@@ -18,9 +68,7 @@ def conservation(args):
     with open(output_directory(args.scene) + "/history.csv") as f:
         history = list(csv.DictReader(f))
     mass = max(abs(float(r["mass_error"])) for r in history)
-    axis = f"momentum_{args.axis}"
-    p0 = float(history[0][axis])
-    momentum = max(abs(float(r[axis]) - p0) for r in history) / abs(p0)
+    momentum = momentum_drift(history, args.axis)
     energy = summary_value(out, "largest relative energy error")
     first, last = history[0], history[-1]
     dissipated = float(last["remap_dissipation"]) / float(first["kinetic"])
@@ -39,8 +87,16 @@ def main():
     c.add_argument("scene")
     c.add_argument("--axis", default="x")
     c.add_argument("--tol", type=float, required=True)
+    t = sub.add_parser("translation")
+    t.add_argument("scene")
+    t.add_argument("--body", required=True)
+    t.add_argument("--centroid", type=float, nargs="+", required=True, help="initial centroid")
+    t.add_argument("--velocity", type=float, nargs="+", required=True)
+    t.add_argument("--perimeter", type=float, required=True, help="of the block's cross-section")
+    t.add_argument("--cell", type=float, required=True, help="cell size")
+    t.add_argument("--width", type=float, required=True, help="bound on the interface width, cells")
     args = p.parse_args()
-    {"conservation": conservation}[args.what](args)
+    {"conservation": conservation, "translation": translation}[args.what](args)
     print("CHECK PASSED")
 
 

@@ -82,14 +82,17 @@ namespace shism
     // the swept region of each face, positive when the face moves along
     // its normal (out of cells[0]: cells[0] grows)
     swept.resize(topology.faces.size());
+    face_normal.resize(topology.faces.size());
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
-        const auto &v = topology.faces[f].vertices;
+        const auto &   v = topology.faces[f].vertices;
+        Tensor<1, dim> n;
         if constexpr (dim == 2)
           {
             const Point<2> p[4] = {at(x_old, v[0]), at(x_new, v[0]),
                                    at(x_new, v[1]), at(x_old, v[1])};
             swept[f] = polygon_moments(p, axisymmetric);
+            n        = cross_product_2d(p[3] - p[0]);
           }
         else
           {
@@ -100,7 +103,9 @@ namespace shism
                 p[k + 4] = at(x_new, v[k]);
               }
             swept[f] = hexahedron_moments(p);
+            n        = cross_product_3d(p[3] - p[0], p[2] - p[1]);
           }
+        face_normal[f] = n / n.norm();
       }
   }
 
@@ -126,17 +131,24 @@ namespace shism
 
   template <int dim>
   std::vector<Tensor<1, dim>>
-  CellRemap<dim>::gradients(const std::vector<double> &u, const bool limited) const
+  CellRemap<dim>::gradients(const std::vector<double> &u,
+                            const bool                 limited,
+                            const bool                 masked) const
   {
     const unsigned int          n_cells = cell_old.size();
     std::vector<Tensor<1, dim>> grad(n_cells);
+    // a void neighbour holds no value: it enters the fit as the cell's own
+    // value and the limiter's range not at all
+    auto value = [&](const unsigned int n, const unsigned int c) {
+      return masked && !(carrier_old[n] > 0.) ? u[c] : u[n];
+    };
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         // least squares over the vertex neighbours: exact for linear fields
         const Point<dim> xc(cell_old[c].moment / cell_old[c].volume);
         Tensor<1, dim>   b;
         for (const unsigned int n : topology.vertex_neighbours[c])
-          b += (u[n] - u[c]) * (cell_old[n].moment / cell_old[n].volume - xc);
+          b += (value(n, c) - u[c]) * (cell_old[n].moment / cell_old[n].volume - xc);
         grad[c] = least_squares_inverse[c] * b;
       }
     if (!limited)
@@ -154,8 +166,8 @@ namespace shism
         double           lo = u[c], hi = u[c];
         for (const unsigned int n : topology.vertex_neighbours[c])
           {
-            lo = std::min(lo, u[n]);
-            hi = std::max(hi, u[n]);
+            lo = std::min(lo, value(n, c));
+            hi = std::max(hi, value(n, c));
           }
         double phi = 1.;
         for (const Point<dim> &x : cell_vertices[c])
@@ -215,10 +227,131 @@ namespace shism
                              std::vector<double> &      density_new,
                              const Reconstruction       reconstruction)
   {
-    mass_flux = transport(density, reconstruction, mass_old, mass_new);
-    density_new.resize(mass_old.size());
-    for (unsigned int c = 0; c < mass_old.size(); ++c)
-      density_new[c] = mass_new[c] / cell_new[c].volume;
+    carrier_flux = transport(density, reconstruction, carrier_old, carrier_new);
+    remnant_target.clear();
+    density_new.resize(carrier_old.size());
+    for (unsigned int c = 0; c < carrier_old.size(); ++c)
+      density_new[c] = carrier_new[c] / cell_new[c].volume;
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_volume_fraction(const std::vector<double> &phi,
+                                        std::vector<double> &      phi_new)
+  {
+    const unsigned int n_cells = cell_old.size();
+    const unsigned int n_faces = topology.faces.size();
+    constexpr double   pure    = 1e-12; // |phi - 0 or 1| below this: pure
+    // First the donor-acceptor flux of each face by itself: phi_AD times
+    // the swept volume, phi_AD the acceptor's fraction where the donor's
+    // interface faces the face, the donor's otherwise.
+    const auto          normal = gradients(phi, false);
+    std::vector<double> material_out(n_cells, 0.), void_out(n_cells, 0.);
+    carrier_flux.assign(n_faces, 0.);
+    for (unsigned int f = 0; f < n_faces; ++f)
+      {
+        const int    d = donor(f);
+        const double V = std::abs(swept[f].volume);
+        if (d < 0 || V == 0. || !(phi[d] > pure))
+          continue;
+        const auto & face     = topology.faces[f];
+        const int    acceptor = face.cells[0] == d ? face.cells[1] : face.cells[0];
+        const double phi_a    = acceptor >= 0 ? phi[acceptor] : 0.; // outside: void
+        double       F        = V;
+        if (phi[d] < 1. - pure)
+          {
+            const double g = normal[d].norm();
+            const bool   facing =
+              g > 0. && std::abs(normal[d] * face_normal[f]) >= std::sqrt(0.5) * g;
+            F = (facing ? phi_a : phi[d]) * V;
+          }
+        carrier_flux[f] = F;
+        material_out[d] += F;
+        void_out[d] += V - F;
+      }
+    // Then the donor's budget over all its outgoing faces: no more
+    // material than it has (all of it leaves if asked for: an interface
+    // crossing the donor's last face does not leave a decaying tail), no
+    // more void than it has (material leaves a filling front only once the
+    // donor is full). With less swept out than the donor holds, at most one
+    // of the two scalings applies, and 0 <= phi <= 1 follows.
+    for (unsigned int f = 0; f < n_faces; ++f)
+      {
+        const int d = donor(f);
+        if (d < 0 || !(phi[d] > pure))
+          continue;
+        const double V        = std::abs(swept[f].volume);
+        const double material = phi[d] * cell_old[d].volume;
+        const double space    = (1. - phi[d]) * cell_old[d].volume;
+        double       F        = carrier_flux[f];
+        if (material_out[d] > material)
+          F *= material / material_out[d];
+        else if (void_out[d] > space)
+          F = V - (V - F) * std::max(space, 0.) / void_out[d];
+        carrier_flux[f] = swept[f].volume > 0. ? F : -F;
+      }
+    carrier_old.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      carrier_old[c] = phi[c] * cell_old[c].volume;
+    carrier_new  = carrier_old;
+    last_outflow = 0.;
+    for (unsigned int f = 0; f < n_faces; ++f)
+      {
+        const auto &face = topology.faces[f];
+        carrier_new[face.cells[0]] += carrier_flux[f];
+        if (face.cells[1] >= 0)
+          carrier_new[face.cells[1]] -= carrier_flux[f];
+        else
+          last_outflow -= carrier_flux[f];
+      }
+    // Specks. A donor that gave away (almost) all its material keeps a
+    // remnant (down to 1e-17 of a cell) whose density and specific values,
+    // ratios of cancelling sums, are garbage, and corners of an oblique
+    // interface shed slivers into void that upwind fluxes then spread. A
+    // cell left with less than 1e-6 of its volume of material hands it to
+    // the vertex neighbour holding the most (sent downwind into void it
+    // would travel on as a ghost), and carry() sends whatever it holds
+    // after it: conservative, and 1e-6 is the smallest volume fraction the
+    // body keeps next to material.
+    std::vector<char> touched(n_cells, 0); // held or passed material
+    for (unsigned int c = 0; c < n_cells; ++c)
+      touched[c] = carrier_old[c] > 0.;
+    for (unsigned int f = 0; f < n_faces; ++f)
+      if (carrier_flux[f] != 0.)
+        for (const int c : topology.faces[f].cells)
+          if (c >= 0)
+            touched[c] = 1;
+    remnant_target.assign(n_cells, -1);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      if (touched[c] && std::abs(carrier_new[c]) <= 1e-6 * cell_new[c].volume)
+        {
+          int richest = -1;
+          for (const unsigned int n : topology.vertex_neighbours[c])
+            if (carrier_new[n] > 1e-6 * cell_new[n].volume &&
+                (richest < 0 || carrier_new[n] > carrier_new[richest]))
+              richest = n;
+          if (richest < 0)
+            continue; // no material around: the speck stays
+          remnant_target[c] = richest;
+          carrier_new[richest] += carrier_new[c];
+          carrier_new[c] = 0.;
+        }
+    phi_new.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      phi_new[c] = std::clamp(carrier_new[c] / cell_new[c].volume, 0., 1.);
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_material_mass(const std::vector<double> &material_density,
+                                      std::vector<double> &      mass_new,
+                                      const Reconstruction       reconstruction)
+  {
+    std::vector<double> flux = carry(material_density, reconstruction, mass_new);
+    for (unsigned int c = 0; c < carrier_old.size(); ++c)
+      carrier_old[c] *= material_density[c];
+    carrier_flux = std::move(flux);
+    carrier_new  = mass_new;
   }
 
   template <int dim>
@@ -248,42 +381,62 @@ namespace shism
   }
 
   template <int dim>
-  void
-  CellRemap<dim>::remap_specific(const std::vector<double> &q,
-                                 std::vector<double> &      q_new,
-                                 const Reconstruction       reconstruction) const
+  std::vector<double>
+  CellRemap<dim>::carry(const std::vector<double> &q,
+                        const Reconstruction       reconstruction,
+                        std::vector<double> &      amount) const
   {
     const unsigned int n_cells = cell_old.size();
     const auto         grad =
       reconstruction == Reconstruction::first_order ?
         std::vector<Tensor<1, dim>>(n_cells) :
-        gradients(q, reconstruction == Reconstruction::limited_linear);
-    std::vector<double> amount(n_cells);
+        gradients(q, reconstruction == Reconstruction::limited_linear, true);
+    amount.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      amount[c] = mass_old[c] * q[c];
+      amount[c] = carrier_old[c] * q[c];
+    std::vector<double> flux(topology.faces.size(), 0.);
     last_outflow = 0.;
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
         const int donor = this->donor(f);
-        if (donor < 0)
+        if (donor < 0 || carrier_flux[f] == 0.)
           continue;
-        // the mass flux carries q reconstructed at the swept region's
-        // centroid: a uniform q stays uniform whatever the density does
+        // the carrier's flux takes q reconstructed at the swept region's
+        // centroid: a uniform q stays uniform whatever the carrier does
         const auto &s  = swept[f];
         double      qf = q[donor];
         if (std::abs(s.volume) > 1e-14 * cell_old[donor].volume)
           qf += grad[donor] * (s.moment / s.volume -
                                cell_old[donor].moment / cell_old[donor].volume);
+        flux[f]          = carrier_flux[f] * qf;
         const auto &face = topology.faces[f];
-        amount[face.cells[0]] += mass_flux[f] * qf;
+        amount[face.cells[0]] += flux[f];
         if (face.cells[1] >= 0)
-          amount[face.cells[1]] -= mass_flux[f] * qf;
+          amount[face.cells[1]] -= flux[f];
         else
-          last_outflow -= mass_flux[f] * qf;
+          last_outflow -= flux[f];
       }
-    q_new.resize(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      q_new[c] = mass_new[c] > 0. ? amount[c] / mass_new[c] : q[c];
+    // a speck's amount follows its carrier (remap_volume_fraction)
+    for (unsigned int c = 0; c < remnant_target.size(); ++c)
+      if (remnant_target[c] >= 0)
+        {
+          amount[remnant_target[c]] += amount[c];
+          amount[c] = 0.;
+        }
+    return flux;
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::remap_specific(const std::vector<double> &q,
+                                 std::vector<double> &      q_new,
+                                 const Reconstruction       reconstruction) const
+  {
+    std::vector<double> amount;
+    carry(q, reconstruction, amount);
+    q_new.resize(amount.size());
+    for (unsigned int c = 0; c < amount.size(); ++c)
+      q_new[c] = carrier_new[c] > 0. ? amount[c] / carrier_new[c] : q[c];
   }
 
   template class CellRemap<2>;

@@ -567,6 +567,9 @@ namespace shism
         const std::string failure = body->failure_summary();
         if (!failure.empty())
           post << failure << '\n';
+        const std::string material = body->material_summary();
+        if (!material.empty())
+          post << material << '\n';
         if (!contacts.empty())
           {
             const EnergyLedger l = body->ledger();

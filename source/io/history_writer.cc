@@ -12,7 +12,8 @@ namespace shism
     out << "step,time,dt,kinetic,internal,hourglass,viscous,damping,"
            "external_work,contact_work,remap_dissipation,outflow_energy,"
            "energy_error,momentum_x,momentum_y,momentum_z,mass,outflow_mass,"
-           "mass_error,penetration_ratio\n";
+           "mass_error,penetration_ratio,outflow_momentum_x,outflow_momentum_y,"
+           "outflow_momentum_z\n";
   }
 
   void
@@ -33,7 +34,8 @@ namespace shism
         << l.outflow_energy << ',' << energy_error << ',' << l.momentum[0] << ',' << l.momentum[1] << ','
         << l.momentum[2] << ',' << l.mass << ',' << l.outflow_mass << ','
         << mass_error << ','
-        << penetration_ratio << '\n';
+        << penetration_ratio << ',' << l.outflow_momentum[0] << ','
+        << l.outflow_momentum[1] << ',' << l.outflow_momentum[2] << '\n';
     out.unsetf(std::ios::floatfield);
   }
 

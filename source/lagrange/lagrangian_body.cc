@@ -11,6 +11,7 @@
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/vector_tools.h>
 
+#include <shism/ale/mixed_cell_closure.h>
 #include <shism/base/function_parameters.h>
 #include <shism/base/input_error.h>
 #include <shism/base/simulation_failure.h>
@@ -106,6 +107,15 @@ namespace shism
                       Patterns::Selection("limited linear|linear|first order"),
                       "Cell reconstruction of the remap: piecewise linear with "
                       "the Barth-Jespersen limiter, unlimited, or constant.");
+    declare_function(prm,
+                     "Tracking displacement",
+                     dim == 2 ? "0; 0" : "0; 0; 0",
+                     "Displacement of the Eulerian mesh at time t, m (it "
+                     "translates bodily: the nodes return to their reference "
+                     "positions plus this), one expression of t per component.");
+    prm.enter_subsection("Material region");
+    MaterialRegion<dim>::declare_parameters(prm);
+    prm.leave_subsection();
     prm.leave_subsection();
   }
 
@@ -175,7 +185,21 @@ namespace shism
       reconstruction == "linear"      ? CellRemap<dim>::Reconstruction::linear :
       reconstruction == "first order" ? CellRemap<dim>::Reconstruction::first_order :
                                         CellRemap<dim>::Reconstruction::limited_linear;
+    const ParameterContext ale_context{context.file, context.section + "/ALE"};
+    tracking_displacement = parse_function<dim>(prm, "Tracking displacement", dim, ale_context);
+    prm.enter_subsection("Material region");
+    material_region.parse_parameters(prm,
+                                     {context.file, context.section + "/ALE/Material region"});
     prm.leave_subsection();
+    has_void = !material_region.fills_everything();
+    prm.leave_subsection();
+    if (has_void && !eulerian)
+      throw InputError::for_entry(context.file,
+                                  context.section + "/ALE/Material region",
+                                  "Shape",
+                                  "a body with void needs a remapped mesh",
+                                  "everywhere (no void) with Mesh motion = lagrangian, "
+                                  "or any shape with Mesh motion = eulerian");
     if (eulerian && Utilities::MPI::n_mpi_processes(communicator) > 1)
       throw InputError::for_entry(context.file,
                                   context.section + "/ALE",
@@ -302,8 +326,16 @@ namespace shism
         is_constrained[c.dof] = 1;
 
     // cell state: reference volume, mass, density
-    state.n_history = material->history_names().size();
+    const auto history_names = material->history_names();
+    state.n_history = history_names.size();
     state.resize(n_cells);
+    failed_history = std::find(history_names.begin(), history_names.end(), "failed") -
+                     history_names.begin();
+    if (has_void)
+      {
+        state.volume_fraction.assign(n_cells, 1.);
+        kinematics.empty.assign(n_cells, 0);
+      }
     corner_force.assign(n_cells * n_vertices * dim, 0.);
     hourglass_corner_force.assign(
       hourglass_coefficient > 0. ? n_cells * n_vertices * dim : 0, 0.);
@@ -344,6 +376,17 @@ namespace shism
         state.volume[c]  = g.volume;
         state.density[c] = rho0;
         state.mass[c]    = rho0 * g.volume;
+        if (has_void)
+          {
+            // the material's share by sub-cell integration; the void's
+            // density is a placeholder the material never sees
+            std::array<Point<dim>, n_vertices> vertices;
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              for (unsigned int d = 0; d < dim; ++d)
+                vertices[k][d] = x[k][d];
+            state.volume_fraction[c] = material_region.volume_fraction(vertices, axisymmetric);
+            state.mass[c] *= state.volume_fraction[c];
+          }
         const auto w     = lumped_mass_fractions<dim>(x, axisymmetric);
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
@@ -487,6 +530,8 @@ namespace shism
               }
           }
       kick(0., 0.); // applies the boundary conditions at t = 0
+      if (has_void)
+        extend_velocity_into_void();
       drift_velocity = velocity;
       contact_velocity_change.reinit(velocity);
     }
@@ -595,7 +640,8 @@ namespace shism
               if (hourglass)
                 hourglass_power += hg[k * dim + i] * v_mean;
             }
-        state.specific_internal_energy[c] -= h * work / state.mass[c];
+        if (state.mass[c] > 0.) // void: no force, no work
+          state.specific_internal_energy[c] -= h * work / state.mass[c];
         hourglass_work -= h * hourglass_power;
       }
   }
@@ -662,8 +708,9 @@ namespace shism
   void
   LagrangianBody<dim>::compute_kinematics(const double dt)
   {
-    const unsigned int n_cells = state.size();
-    kinematics.dt              = dt;
+    const unsigned int n_cells           = state.size();
+    const double       reference_density = material->reference_density();
+    kinematics.dt                        = dt;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         double x[n_vertices][dim], v[n_vertices][dim], xm[n_vertices][dim];
@@ -688,8 +735,31 @@ namespace shism
                    Utilities::to_string(cell_reference_centre[c][0]) + ", " +
                    Utilities::to_string(cell_reference_centre[c][1]));
           }
-        state.volume[c]  = g.volume;
-        state.density[c] = state.mass[c] / g.volume;
+        if (has_void)
+          {
+            // void takes up the volume change first (mixed_cell_closure.h)
+            double &     phi    = state.volume_fraction[c];
+            const double failed = failed_history < state.n_history ?
+                                    state.history_of(c)[failed_history] :
+                                    0.;
+            const double material_volume =
+              material_volume_after_step(state.volume[c],
+                                         g.volume,
+                                         phi * state.volume[c],
+                                         state.mass[c],
+                                         reference_density,
+                                         failed != 0.);
+            phi                  = material_volume / g.volume;
+            kinematics.empty[c]  = !(state.mass[c] > 0. && material_volume > 0.);
+            state.volume[c]      = g.volume;
+            state.density[c]     = kinematics.empty[c] ? reference_density :
+                                                         state.mass[c] / material_volume;
+          }
+        else
+          {
+            state.volume[c]  = g.volume;
+            state.density[c] = state.mass[c] / g.volume;
+          }
         double sum_sq    = 0.;
         for (unsigned int k = 0; k < n_vertices; ++k)
           {
@@ -700,7 +770,10 @@ namespace shism
         characteristic_length[c] = std::sqrt(2. / sum_sq);
 
         compute_geometry<axisymmetric>(xm, g);
-        kinematics.midpoint_volume[c] = g.volume;
+        // the material's share of the cell (its work per mass in the
+        // material's energy predictor is that of the mixture's stress)
+        kinematics.midpoint_volume[c] =
+          has_void ? state.volume_fraction[c] * g.volume : g.volume;
         double L[dim][dim] = {};
         for (unsigned int k = 0; k < n_vertices; ++k)
           for (unsigned int i = 0; i < dim; ++i)
@@ -744,6 +817,8 @@ namespace shism
                linear_viscosity * state.wave_speed[c] * div);
         state.artificial_viscosity[c] = q;
         viscous_work -= q * div * kinematics.midpoint_volume[c] * dt;
+        // (a mixed cell's q acts on its material's share of the volume:
+        // midpoint_volume is that share)
       }
   }
 
@@ -770,6 +845,11 @@ namespace shism
         const double          q = state.artificial_viscosity[c];
         for (unsigned int d = 0; d < 3; ++d)
           s[d][d] -= q;
+        // a mixed cell's stress is its material's times the volume fraction
+        // (void carries none); the hourglass resistance scales alike
+        const double phi = has_void ? state.volume_fraction[c] : 1.;
+        if (has_void)
+          s *= phi;
 
         double fc[n_vertices][dim];
         double sum_sq = 0.;
@@ -815,7 +895,7 @@ namespace shism
                     gamma[k] -= hx[i] * g.grad[k][i];
                   gamma_sq += gamma[k] * gamma[k];
                 }
-              const double C = hourglass_coefficient * rho * cs * g.volume *
+              const double C = hourglass_coefficient * phi * rho * cs * g.volume *
                                std::sqrt(sum_sq) / gamma_sq;
               for (unsigned int i = 0; i < dim; ++i)
                 {
@@ -845,7 +925,8 @@ namespace shism
         const double Q   = div < 0. ? linear_viscosity * cs -
                                       quadratic_viscosity * L * div :
                                       0.;
-        dt_min = std::min(dt_min, L / (Q + std::sqrt(Q * Q + cs * cs)));
+        if (!(has_void && kinematics.empty[c])) // void sets no time step
+          dt_min = std::min(dt_min, L / (Q + std::sqrt(Q * Q + cs * cs)));
       }
     local_time_step = dt_min;
     condense_and_compress(force);
@@ -1235,7 +1316,7 @@ namespace shism
     l.damping       = damping_work;
     l.external_work = external_work;
     l.contact_work  = contact_work;
-    double values[13] = {l.contact_work,
+    double values[16] = {l.contact_work,
                         remap_dissipation,
                         outflow_energy,
                         outflow_mass,
@@ -1247,12 +1328,15 @@ namespace shism
                         l.external_work,
                         l.momentum[0],
                         l.momentum[1],
-                        l.momentum[2]};
+                        l.momentum[2],
+                        outflow_momentum[0],
+                        outflow_momentum[1],
+                        outflow_momentum[2]};
     double mass_sum  = Utilities::MPI::sum(l.mass, communicator);
-    double sums[13];
-    Utilities::MPI::sum(ArrayView<const double>(values, 13),
+    double sums[16];
+    Utilities::MPI::sum(ArrayView<const double>(values, 16),
                         communicator,
-                        ArrayView<double>(sums, 13));
+                        ArrayView<double>(sums, 16));
     EnergyLedger g;
     g.contact_work      = sums[0];
     g.remap_dissipation = sums[1];
@@ -1266,6 +1350,7 @@ namespace shism
     g.damping       = values[4];
     g.external_work = values[5];
     g.momentum      = {{values[6], values[7], values[8]}};
+    g.outflow_momentum = {{sums[13], sums[14], sums[15]}};
     g.mass          = mass_sum;
     return g;
   }

@@ -102,6 +102,16 @@ namespace shism
                              vector_field);
     for (unsigned int k = 0; k < n_fields; ++k)
       data_out.add_data_vector(fields[k], names[k], DataOut<dim>::type_cell_data);
+    Vector<float> volume_fraction;
+    if (has_void)
+      {
+        volume_fraction.reinit(n_active);
+        for (unsigned int c = 0; c < state.size(); ++c)
+          volume_fraction[cell_active_index[c]] = state.volume_fraction[c];
+        data_out.add_data_vector(volume_fraction,
+                                 "volume_fraction",
+                                 DataOut<dim>::type_cell_data);
+      }
     data_out.build_patches(mapping);
     DataOutBase::VtkFlags flags;
     flags.time  = time;
@@ -286,6 +296,27 @@ namespace shism
       {
         double x[n_vertices][dim];
         gather(c, position, x);
+        if (has_void)
+          {
+            // the material of a body with void: each cell's range in x_d,
+            // shrunk to its volume fraction from either side (exact for an
+            // interface normal to x_d in a mesh of boxes)
+            const double phi = state.volume_fraction[c];
+            if (!(phi > 0.))
+              continue;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                double lo = x[0][d], hi = x[0][d];
+                for (unsigned int k = 1; k < n_vertices; ++k)
+                  {
+                    lo = std::min(lo, x[k][d]);
+                    hi = std::max(hi, x[k][d]);
+                  }
+                box[d].first  = std::min(box[d].first, hi - phi * (hi - lo));
+                box[d].second = std::max(box[d].second, lo + phi * (hi - lo));
+              }
+            continue;
+          }
         for (unsigned int k = 0; k < n_vertices; ++k)
           for (unsigned int d = 0; d < dim; ++d)
             {
@@ -346,7 +377,63 @@ namespace shism
     if (Utilities::MPI::max(hanging_node_constraints.n_constraints(),
                             communicator) > 0)
       lines.push_back("  hanging-node constraints (local refinement)");
+    if (eulerian)
+      {
+        const std::string reconstruction[] = {"first order", "linear", "limited linear"};
+        std::ostringstream a;
+        a << "  ALE: Eulerian mesh, remap every " << remap_interval << " step(s), "
+          << reconstruction[static_cast<int>(remap_reconstruction)]
+          << " reconstruction; material region: " << material_region.description();
+        lines.push_back(a.str());
+      }
     return lines;
+  }
+
+  template <int dim>
+  std::string
+  LagrangianBody<dim>::material_summary() const
+  {
+    if (!has_void)
+      return "";
+    double       volume = 0.;
+    Point<dim>   moment;
+    unsigned int mixed   = 0;
+    double       phi_min = 1., phi_max = 0.;
+    for (unsigned int c = 0; c < state.size(); ++c)
+      {
+        const double phi = state.volume_fraction[c];
+        double       x[n_vertices][dim];
+        gather(c, position, x);
+        Point<dim> centre;
+        for (unsigned int k = 0; k < n_vertices; ++k)
+          for (unsigned int d = 0; d < dim; ++d)
+            centre[d] += x[k][d] / n_vertices;
+        volume += phi * state.volume[c];
+        moment += phi * state.volume[c] * centre;
+        mixed += phi > 1e-12 && phi < 1. - 1e-12;
+        phi_min = std::min(phi_min, phi);
+        phi_max = std::max(phi_max, phi);
+      }
+    // velocity range of the nodes that carry mass, per component
+    std::array<double, dim> v_min, v_max;
+    v_min.fill(std::numeric_limits<double>::infinity());
+    v_max.fill(-std::numeric_limits<double>::infinity());
+    for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+      if (mass.local_element(i) > 0.)
+        {
+          const unsigned int d = dof_component[i];
+          v_min[d]             = std::min(v_min[d], velocity.local_element(i));
+          v_max[d]             = std::max(v_max[d], velocity.local_element(i));
+        }
+    std::ostringstream s;
+    s << std::setprecision(12) << "material of " << body_name
+      << ": volume = " << volume << " m^3, centroid = (" << moment / volume
+      << ") m, mixed cells = " << mixed << ", volume fraction in [" << phi_min
+      << ", " << phi_max << "], velocity in";
+    for (unsigned int d = 0; d < dim; ++d)
+      s << " [" << v_min[d] << ", " << v_max[d] << "]";
+    s << " m/s";
+    return s.str();
   }
 
   template class LagrangianBody<2>;

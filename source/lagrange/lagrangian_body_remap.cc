@@ -13,16 +13,47 @@ namespace shism
     const unsigned int n_owned      = inverse_mass.size();
     const bool         axisymmetric = geometry == Geometry::axisymmetric;
     const auto         r            = remap_reconstruction;
-    cell_remap->set_motion(position.begin(), reference_position.begin());
+    VectorType target;
+    eulerian_positions(t, target);
+    cell_remap->set_motion(position.begin(), target.begin());
     const auto &old_cells = cell_remap->old_cells();
     const auto &new_cells = cell_remap->new_cells();
 
-    // mass, then the specific fields it carries (doc/ale.md)
-    std::vector<double> density(n_cells), density_new;
-    for (unsigned int c = 0; c < n_cells; ++c)
-      density[c] = state.mass[c] / old_cells[c].volume;
-    cell_remap->remap_mass(density, density_new, r);
-    outflow_mass += cell_remap->outflow();
+    // mass (and the volume fractions), then the specific fields it carries
+    // (doc/ale.md)
+    std::vector<double> density_new, new_mass(n_cells);
+    if (has_void)
+      {
+        extend_velocity_into_void();
+        remap_material(new_mass, density_new);
+      }
+    else
+      {
+        std::vector<double> density(n_cells);
+        for (unsigned int c = 0; c < n_cells; ++c)
+          density[c] = state.mass[c] / old_cells[c].volume;
+        cell_remap->remap_mass(density, density_new, r);
+        outflow_mass += cell_remap->outflow();
+        for (unsigned int c = 0; c < n_cells; ++c)
+          {
+            new_mass[c] = density_new[c] * new_cells[c].volume;
+            // Without void, a cell the material leaves is not emptied but
+            // filled by stretched material, and its time step collapses as
+            // it empties. A solid does not halve its density: below half
+            // its initial mass the cell is taken as left, and the run stops
+            // with a diagnostic.
+            if (!(new_mass[c] >= 0.5 * initial_cell_mass[c]))
+              {
+                Point<dim> centre(new_cells[c].moment / new_cells[c].volume);
+                fail("cell emptied by the remap",
+                     centre,
+                     "mass " + Utilities::to_string(new_mass[c]) + " of " +
+                       Utilities::to_string(initial_cell_mass[c]) +
+                       " kg: the material has left the Eulerian mesh there "
+                       "(give the body a material region to have void)");
+              }
+          }
+      }
     std::vector<double> field(n_cells), field_new;
     auto carry = [&](auto get, auto set) {
       for (unsigned int c = 0; c < n_cells; ++c)
@@ -55,33 +86,13 @@ namespace shism
         double x[n_vertices][dim];
         gather(c, position, x);
         w_old[c] = lumped_mass_fractions<dim>(x, axisymmetric);
-        gather(c, reference_position, x);
+        gather(c, target, x);
         w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
       }
     double kinetic_before = 0.;
     for (unsigned int i = 0; i < n_owned; ++i)
       kinetic_before += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
 
-    std::vector<double> new_mass(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        new_mass[c] = density_new[c] * new_cells[c].volume;
-        // Without void, a cell the material leaves is not emptied but
-        // filled by stretched material, and its time step collapses as it
-        // empties. A solid does not halve its density: below half its
-        // initial mass the cell is taken as left, and the run stops with a
-        // diagnostic.
-        if (!(new_mass[c] >= 0.5 * initial_cell_mass[c]))
-          {
-            Point<dim> centre(new_cells[c].moment / new_cells[c].volume);
-            fail("cell emptied by the remap",
-                 centre,
-                 "mass " + Utilities::to_string(new_mass[c]) + " of " +
-                   Utilities::to_string(initial_cell_mass[c]) +
-                   " kg: the material has left the Eulerian mesh there (void "
-                   "and mixed cells are not supported yet)");
-          }
-      }
     VectorType momentum_change;
     momentum_change.reinit(velocity);
     mass = 0.;
@@ -108,6 +119,7 @@ namespace shism
         for (unsigned int c = 0; c < n_cells; ++c)
           component[c] = u_old[c][d];
         cell_remap->remap_specific(component, u_new, r);
+        outflow_momentum[d] += cell_remap->outflow();
         for (unsigned int c = 0; c < n_cells; ++c)
           for (unsigned int k = 0; k < n_vertices; ++k)
             {
@@ -139,12 +151,101 @@ namespace shism
         state.volume[c]  = new_cells[c].volume;
         state.density[c] = density_new[c];
       }
-    position = reference_position;
+    position = target;
+    if (has_void)
+      extend_velocity_into_void();
     // the forces of the next step's first kick, on the new mesh
     if (axisymmetric)
       compute_forces<true>(t);
     else
       compute_forces<false>(t);
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::remap_material(std::vector<double> &new_mass,
+                                      std::vector<double> &density_new)
+  {
+    const unsigned int n_cells   = state.size();
+    const double       rho_ref   = material->reference_density();
+    const auto &       old_cells = cell_remap->old_cells();
+    const auto &       new_cells = cell_remap->new_cells();
+    std::vector<double> phi_new, material_density(n_cells);
+    // material volume first (interface-aware fluxes), then the material
+    // density rides on it: mass moves only with material volume
+    cell_remap->remap_volume_fraction(state.volume_fraction, phi_new);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        const double material_volume = state.volume_fraction[c] * old_cells[c].volume;
+        material_density[c] =
+          state.mass[c] > 0. && material_volume > 0. ? state.mass[c] / material_volume : rho_ref;
+      }
+    cell_remap->remap_material_mass(material_density, new_mass, remap_reconstruction);
+    outflow_mass += cell_remap->outflow();
+    density_new.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      {
+        const double material_volume = phi_new[c] * new_cells[c].volume;
+        density_new[c] =
+          new_mass[c] > 0. && material_volume > 0. ? new_mass[c] / material_volume : rho_ref;
+        state.volume_fraction[c] = phi_new[c];
+      }
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::extend_velocity_into_void()
+  {
+    const unsigned int n_owned = inverse_mass.size();
+    VectorType         sum, count;
+    sum.reinit(velocity);
+    count.reinit(velocity);
+    for (unsigned int c = 0; c < state.size(); ++c)
+      {
+        const unsigned int *dofs = &cell_dofs[c * n_vertices * dim];
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            double       v_sum    = 0.;
+            unsigned int n_massive = 0;
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              if (mass.local_element(dofs[k * dim + d]) > 0.)
+                {
+                  v_sum += velocity.local_element(dofs[k * dim + d]);
+                  ++n_massive;
+                }
+            if (n_massive == 0 || n_massive == n_vertices)
+              continue;
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              if (!(mass.local_element(dofs[k * dim + d]) > 0.))
+                {
+                  sum.local_element(dofs[k * dim + d]) += v_sum / n_massive;
+                  count.local_element(dofs[k * dim + d]) += 1.;
+                }
+          }
+      }
+    for (unsigned int i = 0; i < n_owned; ++i)
+      if (!(mass.local_element(i) > 0.) && !is_constrained[i] && !velocity_is_set[i])
+        velocity.local_element(i) =
+          count.local_element(i) > 0. ? sum.local_element(i) / count.local_element(i) : 0.;
+    velocity.update_ghost_values();
+    distribute_constraints(velocity);
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::eulerian_positions(const double t, VectorType &target) const
+  {
+    target = reference_position;
+    tracking_displacement->set_time(t);
+    Vector<double> offset(dim);
+    tracking_displacement->vector_value(Point<dim>(), offset);
+    for (unsigned int c = 0; c < state.size(); ++c)
+      for (unsigned int k = 0; k < n_vertices; ++k)
+        for (unsigned int d = 0; d < dim; ++d)
+          {
+            const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
+            target.local_element(dof) = reference_position.local_element(dof) + offset[d];
+          }
   }
 
   template class LagrangianBody<2>;

@@ -65,6 +65,8 @@ namespace shism
     const auto   I  = dealii::unit_symmetric_tensor<3>();
     for (std::size_t c = 0; c < state.size(); ++c)
       {
+        if (kinematics.is_empty(c))
+          continue;
         const SymmetricTensor<2, 3> &D   = kinematics.rate_of_deformation[c];
         state.stress[c] = rotate_jaumann(state.stress[c], kinematics.spin[c], dt) +
                           dt * (lambda * dealii::trace(D) * I + 2. * mu * D);

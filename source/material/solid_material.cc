@@ -117,6 +117,8 @@ namespace shism
     const double G  = strength ? strength->shear_modulus() : 0.;
     for (std::size_t c = 0; c < state.size(); ++c)
       {
+        if (kinematics.is_empty(c))
+          continue;
         const SymmetricTensor<2, 3> &D      = kinematics.rate_of_deformation[c];
         const double                 dv_dt  = kinematics.midpoint_volume[c] / state.mass[c];
         const SymmetricTensor<2, 3>  s_old  = dealii::deviator(state.stress[c]);

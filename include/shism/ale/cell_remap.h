@@ -49,17 +49,44 @@ namespace shism
                   std::vector<double> &      new_average,
                   Reconstruction             reconstruction) const;
 
-    /// Remap the mass: the new densities, and the mass fluxes that
-    /// remap_specific() then uses.
+    /// Remap the mass of a body without void: the new densities, and the
+    /// mass fluxes that remap_specific() then uses.
     void
     remap_mass(const std::vector<double> &density,
                std::vector<double> &      density_new,
                Reconstruction             reconstruction);
 
+    /**
+     * Remap the material volume of a body with void: the new volume
+     * fractions phi (material volume over cell volume), and the material
+     * volume fluxes that remap_material_mass() then uses. A face whose donor
+     * is full passes its whole swept volume, one whose donor is void passes
+     * nothing; from a mixed donor the flux is the donor-acceptor one of
+     * Hirt & Nichols (J. Comput. Phys. 39, 1981, eq. 10): the acceptor's
+     * fraction where the interface (the gradient of phi) faces the flux
+     * (|n . n_f| >= cos 45 deg), the donor's otherwise, bounded so that the donor passes no more material than it
+     * has and no more void than it has (each face getting the share of the
+     * donor in proportion to its swept volume). Hence 0 <= phi <= 1 and
+     * interfaces moving normal to themselves stay one cell wide.
+     */
+    void
+    remap_volume_fraction(const std::vector<double> &phi, std::vector<double> &phi_new);
+
+    /// After remap_volume_fraction(): each material volume flux carries the
+    /// donor's material density (reconstructed at the swept region's
+    /// centroid); returns the new cell masses, and the mass fluxes become
+    /// the carrier of remap_specific().
+    void
+    remap_material_mass(const std::vector<double> &material_density,
+                        std::vector<double> &      mass_new,
+                        Reconstruction             reconstruction);
+
     /// New cell values of a specific (per-mass) field q carried by the mass
-    /// of the last remap_mass(): each mass flux carries q reconstructed at
-    /// its swept region's centroid, so sum(rho V q) is conserved and a
-    /// uniform q stays uniform.
+    /// of the last remap_mass() or remap_material_mass(): each mass flux
+    /// carries q reconstructed at its swept region's centroid, so
+    /// sum(rho V q) is conserved and a uniform q stays uniform. Cells
+    /// without material (void) take no part in the reconstruction, and keep
+    /// their q while they stay empty.
     void
     remap_specific(const std::vector<double> &q,
                    std::vector<double> &      q_new,
@@ -81,9 +108,10 @@ namespace shism
     double
     geometric_conservation_residual() const;
 
-    /// What left through the boundary in the last remap_density() or
-    /// remap_mass() (the amount of the density), or remap_specific() (the
-    /// amount of mass times q).
+    /// What left through the boundary in the last remap: the amount of the
+    /// density (remap_density, remap_mass), the material volume
+    /// (remap_volume_fraction), the mass (remap_material_mass), or mass
+    /// times q (remap_specific).
     double
     outflow() const
     {
@@ -91,8 +119,17 @@ namespace shism
     }
 
   private:
+    /// Least-squares gradients (limited: Barth-Jespersen); where `masked`,
+    /// neighbours that hold no carrier (void) are left out.
     std::vector<dealii::Tensor<1, dim>>
-    gradients(const std::vector<double> &average, bool limited) const;
+    gradients(const std::vector<double> &average, bool limited, bool masked = false) const;
+
+    /// Per face the carrier flux times q reconstructed at the swept
+    /// region's centroid; per cell the new amounts of carrier times q.
+    std::vector<double>
+    carry(const std::vector<double> &q,
+          Reconstruction             reconstruction,
+          std::vector<double> &      amount_new) const;
 
     /// Per face, the integral of the donor's reconstruction of the density
     /// u over the swept region (into cells[0] when positive).
@@ -118,12 +155,17 @@ namespace shism
     const RemapTopology<dim> &      topology;
     const bool                      axisymmetric;
     std::vector<RegionMoments<dim>> cell_old, cell_new, swept;
+    /// unit normal of each face at its old position
+    std::vector<dealii::Tensor<1, dim>> face_normal;
     std::vector<dealii::Tensor<2, dim>> least_squares_inverse;
     /// old vertex positions of each cell (the limiter's evaluation points)
     std::vector<std::array<dealii::Point<dim>, 1u << dim>> cell_vertices;
     mutable double last_outflow = 0.;
-    /// of the last remap_mass(): per face the mass flux, per cell the old
-    /// and the new mass
-    std::vector<double> mass_flux, mass_old, mass_new;
+    /// what the specific fields go with (the mass of the last remap_mass()
+    /// or remap_material_mass(); the material volume in between): per face
+    /// its flux, per cell its old and new amount
+    std::vector<double> carrier_flux, carrier_old, carrier_new;
+    /// per cell: the neighbour a speck of material is handed to, or -1
+    std::vector<int> remnant_target;
   };
 } // namespace shism

@@ -19,6 +19,9 @@ namespace shism
     double                outflow_energy = 0.; ///< internal energy remapped out of the mesh
     double                outflow_mass   = 0.; ///< mass remapped out of the mesh
     std::array<double, 3> momentum{{0., 0., 0.}};
+    /// momentum remapped out of the mesh (momentum + outflow is conserved
+    /// where no force acts)
+    std::array<double, 3> outflow_momentum{{0., 0., 0.}};
     double                mass = 0.;
 
     /// Everything the body holds or has dissipated, minus the work done on
@@ -46,7 +49,10 @@ namespace shism
       outflow_energy += other.outflow_energy;
       outflow_mass += other.outflow_mass;
       for (unsigned int d = 0; d < 3; ++d)
-        momentum[d] += other.momentum[d];
+        {
+          momentum[d] += other.momentum[d];
+          outflow_momentum[d] += other.outflow_momentum[d];
+        }
       mass += other.mass;
       return *this;
     }

@@ -14,6 +14,7 @@
 #include <deal.II/lac/la_parallel_vector.h>
 
 #include <shism/ale/cell_remap.h>
+#include <shism/ale/material_region.h>
 #include <shism/ale/remap_topology.h>
 #include <shism/base/geometry.h>
 #include <shism/contact/surface_extract.h>
@@ -182,6 +183,13 @@ namespace shism
     double
     maximal_reference_cell_diameter() const;
 
+    /// For an ALE body with void: a line with the material's volume and
+    /// centroid, the number of mixed cells, the range of the volume
+    /// fractions and of the velocity of the nodes that carry mass; empty
+    /// otherwise.
+    std::string
+    material_summary() const;
+
     /// Lines for the list of active modules.
     std::vector<std::string>
     module_descriptions() const;
@@ -245,6 +253,18 @@ namespace shism
     /// positions and remap the state onto them (lagrangian_body_remap.cc).
     void
     remap_to_reference(double t);
+    /// Remap of mass and volume fractions of a body with void.
+    void
+    remap_material(std::vector<double> &new_mass, std::vector<double> &density_new);
+    /// Nodes without mass (in void) take the mean velocity of the massive
+    /// nodes of their cells (none: 0), so that the void next to material
+    /// moves with it in the Lagrangian step.
+    void
+    extend_velocity_into_void();
+    /// Where the Eulerian nodes are at time t: reference positions plus the
+    /// tracking displacement.
+    void
+    eulerian_positions(double t, VectorType &target) const;
 
     void
     deposit_initial_energy();
@@ -275,6 +295,12 @@ namespace shism
     unsigned int remap_interval = 1;
     typename CellRemap<dim>::Reconstruction remap_reconstruction =
       CellRemap<dim>::Reconstruction::limited_linear;
+    MaterialRegion<dim> material_region;
+    bool                has_void = false;
+    std::unique_ptr<dealii::FunctionParser<dim>> tracking_displacement;
+    /// index of the history variable "failed" (fractured material opens
+    /// void), or n_history if the material has none
+    unsigned int failed_history = 0;
     double deposit_energy;
     double deposit_radius;
     std::unique_ptr<dealii::FunctionParser<dim>> deposit_distance;
@@ -336,5 +362,6 @@ namespace shism
     double remap_dissipation = 0.;
     double outflow_energy    = 0.;
     double outflow_mass      = 0.;
+    std::array<double, 3> outflow_momentum{{0., 0., 0.}};
   };
 } // namespace shism

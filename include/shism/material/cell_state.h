@@ -25,6 +25,9 @@ namespace shism
     std::vector<double> artificial_viscosity;     ///< q, Pa
     std::vector<double> wave_speed;               ///< m/s, for the CFL
     std::vector<SymmetricTensor<2, 3>> stress;    ///< Cauchy stress, Pa
+    /// material volume over cell volume, for ALE bodies with void only
+    /// (empty otherwise); density is then the material's, mass / (phi V)
+    std::vector<double> volume_fraction;
     /// material history variables, n_history per cell (plastic strain, ...),
     /// allocated only for the models that need them
     unsigned int        n_history = 0;
@@ -68,6 +71,15 @@ namespace shism
     std::vector<double>                midpoint_volume;
     std::vector<SymmetricTensor<2, 3>> rate_of_deformation;
     std::vector<Tensor<1, 3>>          spin;
+    /// cells holding no material (void of an ALE body), which a material
+    /// leaves untouched; empty when the body has no void
+    std::vector<char> empty;
+
+    bool
+    is_empty(const std::size_t c) const
+    {
+      return !empty.empty() && empty[c];
+    }
 
     void
     resize(const std::size_t n)

@@ -29,6 +29,7 @@ namespace shism
      * the body keeps (compatible update: the work of each cell's corner
      * forces, including q's, heats it) and which holds the work done up to
      * the middle of the step. Also sets the wave speed at the new state.
+     * Cells marked empty (kinematics.is_empty(c): void) are left as they are.
      */
     virtual void
     update(const StepKinematics &kinematics, CellState &state) const = 0;

@@ -1,0 +1,47 @@
+#pragma once
+
+#include <algorithm>
+
+namespace shism
+{
+  /**
+   * The material volume of a cell holding material and void after a
+   * Lagrangian step changed the cell's volume from V_old to V_new; the
+   * material had the volume Vm_old and has the mass M.
+   *
+   * Void has no mass, no stress and no pressure, so the material in a mixed
+   * cell cannot be held in tension by it and collapses the void before it is
+   * compressed:
+   *
+   * - compression: the void closes first, the material takes what is left,
+   *   Vm = Vm_old + min(0, dV + (V_old - Vm_old));
+   * - expansion: compressed material relaxes first, up to its reference
+   *   density rho_ref (the zero-pressure density of the cold material),
+   *   then void opens: Vm = min(Vm_old + dV, max(Vm_old, M / rho_ref)).
+   *
+   * A cell without void takes the volume change whole (an intact solid can
+   * be in tension) unless its material has failed (fractured): then it
+   * expands as a mixed cell, and void opens once the material is back at
+   * rho_ref. The closure is that of void in Eulerian hydrocodes (Benson,
+   * Comput. Methods Appl. Mech. Engrg. 99, 1992, sec. 5: void takes up the
+   * volume change first); the relaxation of compressed material is ours, so
+   * that a cell that is emptied by the remap does not keep a trapped
+   * pressure.
+   */
+  inline double
+  material_volume_after_step(const double V_old,
+                             const double V_new,
+                             const double Vm_old,
+                             const double M,
+                             const double rho_ref,
+                             const bool   failed)
+  {
+    const double void_old = V_old - Vm_old;
+    const double dV       = V_new - V_old;
+    if (void_old <= 1e-12 * V_old && !failed)
+      return V_new;
+    double Vm = dV < 0. ? Vm_old + std::min(0., dV + std::max(void_old, 0.)) :
+                          std::min(Vm_old + dV, std::max(Vm_old, M / rho_ref));
+    return std::clamp(Vm, 0., V_new);
+  }
+} // namespace shism
