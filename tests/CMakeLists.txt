@@ -203,6 +203,21 @@ add_test(NAME ale_block_translation
   translation ${CMAKE_SOURCE_DIR}/prm/ale/block-translation.prm --body block
   --centroid 20 20 --velocity 0.5 0 --perimeter 80 --cell 1 --width 3
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# obliquely: mass and momentum asserted; the interface width, centroid and
+# velocity range are printed (doc/ale.md: wider than 3 cells so far)
+add_test(NAME ale_block_translation_oblique
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  translation ${CMAKE_SOURCE_DIR}/prm/ale/block-translation-oblique.prm --body block
+  --centroid 20 20 --velocity 0.4 0.2 --perimeter 80 --cell 1 --width 3 --conservation-only
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# the copper Taylor bar on an Eulerian mesh with void around it, 0.2 mm
+# cells: radius and length within 3 % of the converged Lagrangian values
+# 7.225 mm and 21.425 mm (Foulk et al. 2021, ../shared/validation/benchmarks.md)
+add_test(NAME ale_taylor_bar_eulerian
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  chords ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian.prm --body rod
+  --expect 0.007225 0.021425 --tol 0.03
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The stability matrix (doc/stability.md; ctest -L stability): scenes that
 # push an operator to its limits, each with asserted outcomes. Rows so far:

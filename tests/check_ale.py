@@ -41,7 +41,8 @@ def translation(args):
     with open(output_directory(args.scene) + "/history.csv") as f:
         history = list(csv.DictReader(f))
     mass = max(abs(float(r["mass_error"])) for r in history)
-    momentum = momentum_drift(history, "x")
+    momentum = max(momentum_drift(history, axis)
+                   for axis, v in zip("xyz", args.velocity) if v != 0.)
     m = material_line(out, args.body)
     t = float(history[-1]["time"])
     expected = [c + v * t for c, v in zip(args.centroid, args.velocity)]
@@ -51,13 +52,30 @@ def translation(args):
     print(f"mass {mass:.2e}, momentum {momentum:.2e}, centroid off by {shift:.2e} cells, "
           f"{m['mixed']} mixed cells: interface {width:.2f} cells wide, volume fraction in "
           f"[{m['phi'][0]}, {m['phi'][1]}], velocity off by at most {v_dev:.2e}")
-    for name, value, bound in (("mass", mass, 1e-12), ("momentum", momentum, 1e-12),
-                               ("centroid", shift, 0.1), ("interface width", width, args.width),
-                               ("velocity extrema", v_dev, 1e-12 * max(map(abs, args.velocity)))):
+    checks = [("mass", mass, 1e-12), ("momentum", momentum, 1e-12)]
+    if not args.conservation_only:
+        checks += [("centroid", shift, 0.1), ("interface width", width, args.width),
+                   ("velocity extrema", v_dev, 1e-12 * max(map(abs, args.velocity)))]
+    for name, value, bound in checks:
         if not value <= bound:
             fail(f"{name}: {value} > {bound}")
     if not (m["phi"][0] >= 0. and m["phi"][1] <= 1.):
         fail(f"volume fraction outside [0, 1]: {m['phi']}")
+
+
+def chords(args):
+    """The material chords of an ALE body with void (e.g. a rod's length
+    and radius) against reference values, relative tolerance."""
+    out = run([args.shism, args.scene])
+    m = re.search(rf"material chords of {args.body} = (.*) m", out)
+    if not m:
+        fail(f"no material chords of {args.body} in the output")
+    measured = [float(v) for v in m.group(1).split()]
+    for axis, (value, expected) in enumerate(zip(measured, args.expect)):
+        error = (value - expected) / expected
+        print(f"chord along axis {axis}: {value:.6g} m against {expected:.6g} m ({100 * error:+.2f} %)")
+        if not abs(error) <= args.tol:
+            fail(f"chord along axis {axis} off by {error:+.3e} > {args.tol}")
 
 
 def conservation(args):
@@ -95,8 +113,15 @@ def main():
     t.add_argument("--perimeter", type=float, required=True, help="of the block's cross-section")
     t.add_argument("--cell", type=float, required=True, help="cell size")
     t.add_argument("--width", type=float, required=True, help="bound on the interface width, cells")
+    t.add_argument("--conservation-only", action="store_true",
+                   help="assert mass and momentum only (the other numbers are printed)")
+    h = sub.add_parser("chords")
+    h.add_argument("scene")
+    h.add_argument("--body", required=True)
+    h.add_argument("--expect", type=float, nargs="+", required=True)
+    h.add_argument("--tol", type=float, required=True)
     args = p.parse_args()
-    {"conservation": conservation, "translation": translation}[args.what](args)
+    {"conservation": conservation, "translation": translation, "chords": chords}[args.what](args)
     print("CHECK PASSED")
 
 

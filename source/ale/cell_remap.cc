@@ -229,6 +229,7 @@ namespace shism
   {
     carrier_flux = transport(density, reconstruction, carrier_old, carrier_new);
     remnant_target.clear();
+    mixed.clear();
     density_new.resize(carrier_old.size());
     for (unsigned int c = 0; c < carrier_old.size(); ++c)
       density_new[c] = carrier_new[c] / cell_new[c].volume;
@@ -242,6 +243,9 @@ namespace shism
     const unsigned int n_cells = cell_old.size();
     const unsigned int n_faces = topology.faces.size();
     constexpr double   pure    = 1e-12; // |phi - 0 or 1| below this: pure
+    mixed.resize(n_cells);
+    for (unsigned int c = 0; c < n_cells; ++c)
+      mixed[c] = phi[c] < 1. - 1e-6;
     // First the donor-acceptor flux of each face by itself: phi_AD times
     // the swept volume, phi_AD the acceptor's fraction where the donor's
     // interface faces the face, the donor's otherwise.
@@ -336,9 +340,17 @@ namespace shism
           carrier_new[richest] += carrier_new[c];
           carrier_new[c] = 0.;
         }
+    // and void specks: a cell whose void is below 1e-6 of it is full (void
+    // is not conserved; the material's density takes the difference, a
+    // relative 1e-6 at most), or round-off voids left by the fluxes would
+    // let material in tension open void inside a body
     phi_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      phi_new[c] = std::clamp(carrier_new[c] / cell_new[c].volume, 0., 1.);
+      {
+        phi_new[c] = std::clamp(carrier_new[c] / cell_new[c].volume, 0., 1.);
+        if (phi_new[c] > 1. - 1e-6)
+          phi_new[c] = 1.;
+      }
   }
 
   template <int dim>
@@ -403,11 +415,30 @@ namespace shism
           continue;
         // the carrier's flux takes q reconstructed at the swept region's
         // centroid: a uniform q stays uniform whatever the carrier does
+        // centroid: a uniform q stays uniform whatever the carrier does.
+        // The centroid of a swept region of small net volume (a face that
+        // turns sweeps two lobes of opposite sign) lies anywhere, so the
+        // value is kept within the range of the donor and its neighbours.
         const auto &s  = swept[f];
         double      qf = q[donor];
-        if (std::abs(s.volume) > 1e-14 * cell_old[donor].volume)
-          qf += grad[donor] * (s.moment / s.volume -
-                               cell_old[donor].moment / cell_old[donor].volume);
+        // A mixed donor passes its mean (first order): its material flux is
+        // not the swept region's, and what it keeps, possibly a sliver, is
+        // then a mean of bounded values too.
+        if (reconstruction != Reconstruction::first_order &&
+            (mixed.empty() || !mixed[donor]) &&
+            std::abs(s.volume) > 1e-14 * cell_old[donor].volume)
+          {
+            qf += grad[donor] * (s.moment / s.volume -
+                                 cell_old[donor].moment / cell_old[donor].volume);
+            double lo = q[donor], hi = q[donor];
+            for (const unsigned int n : topology.vertex_neighbours[donor])
+              if (carrier_old[n] > 0.)
+                {
+                  lo = std::min(lo, q[n]);
+                  hi = std::max(hi, q[n]);
+                }
+            qf = std::clamp(qf, lo, hi);
+          }
         flux[f]          = carrier_flux[f] * qf;
         const auto &face = topology.faces[f];
         amount[face.cells[0]] += flux[f];
@@ -436,7 +467,11 @@ namespace shism
     carry(q, reconstruction, amount);
     q_new.resize(amount.size());
     for (unsigned int c = 0; c < amount.size(); ++c)
-      q_new[c] = carrier_new[c] > 0. ? amount[c] / carrier_new[c] : q[c];
+      {
+        // a cell without carrier keeps its value (it has no meaning there)
+        const double value = amount[c] / carrier_new[c];
+        q_new[c]           = carrier_new[c] > 0. && std::isfinite(value) ? value : q[c];
+      }
   }
 
   template class CellRemap<2>;

@@ -113,6 +113,21 @@ namespace shism
                      "Displacement of the Eulerian mesh at time t, m (it "
                      "translates bodily: the nodes return to their reference "
                      "positions plus this), one expression of t per component.");
+    prm.declare_entry("Chord origin",
+                      "",
+                      Patterns::Anything(),
+                      "A point (x, y[, z], m) of a body with void: the summary "
+                      "then gives the material's chords through it along each "
+                      "axis (the sum of volume fraction times cell extent over "
+                      "the cells the line crosses, for a mesh of axis-aligned "
+                      "boxes): e.g. a rod's length on its axis. Empty: none.");
+    prm.declare_entry("Minimum volume fraction",
+                      "1e-3",
+                      Patterns::Double(0., 0.5),
+                      "A cell of a body with void whose material fills less "
+                      "than this share of it carries no stress (a sliver "
+                      "cannot resist the deformation of the whole cell); its "
+                      "mass, momentum and energy are kept and remapped.");
     prm.enter_subsection("Material region");
     MaterialRegion<dim>::declare_parameters(prm);
     prm.leave_subsection();
@@ -192,6 +207,26 @@ namespace shism
                                      {context.file, context.section + "/ALE/Material region"});
     prm.leave_subsection();
     has_void = !material_region.fills_everything();
+    minimum_volume_fraction = prm.get_double("Minimum volume fraction");
+    if (const std::string origin = prm.get("Chord origin"); !origin.empty())
+      {
+        const auto parts = Utilities::split_string_list(origin, ',');
+        bool       good  = parts.size() == dim;
+        Point<dim> p;
+        for (unsigned int d = 0; good && d < dim; ++d)
+          {
+            char *end = nullptr;
+            p[d]      = std::strtod(parts[d].c_str(), &end);
+            good      = end != parts[d].c_str() && *end == '\0';
+          }
+        if (!good)
+          throw InputError::for_entry(context.file,
+                                      context.section + "/ALE",
+                                      "Chord origin",
+                                      "cannot read '" + origin + "' as a point",
+                                      std::to_string(dim) + " numbers separated by ',', or empty");
+        chord_origin = p;
+      }
     prm.leave_subsection();
     if (has_void && !eulerian)
       throw InputError::for_entry(context.file,
@@ -394,6 +429,7 @@ namespace shism
               state.mass[c] * w[v];
       }
     condense_and_compress(mass);
+    full_node_mass = Utilities::MPI::max(mass.linfty_norm(), communicator);
     inverse_mass.assign(n_owned, 0.);
     for (unsigned int i = 0; i < n_owned; ++i)
       if (!is_constrained[i] && mass.local_element(i) > 0.)
@@ -750,10 +786,11 @@ namespace shism
                                          reference_density,
                                          failed != 0.);
             phi                  = material_volume / g.volume;
-            kinematics.empty[c]  = !(state.mass[c] > 0. && material_volume > 0.);
+            // slivers below the minimum fraction carry no stress
+            kinematics.empty[c] = !(state.mass[c] > 0. && phi >= minimum_volume_fraction);
             state.volume[c]      = g.volume;
-            state.density[c]     = kinematics.empty[c] ? reference_density :
-                                                         state.mass[c] / material_volume;
+            state.density[c]     = material_volume > 0. ? state.mass[c] / material_volume :
+                                                          reference_density;
           }
         else
           {
@@ -835,6 +872,15 @@ namespace shism
     double       dt_min        = 1e300;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
+        if (has_void && kinematics.empty[c])
+          {
+            // void (or a sliver without stress): no corner forces, no time
+            // step; its values are moot
+            std::fill_n(&corner_force[c * n_vertices * dim], n_vertices * dim, 0.);
+            if (hourglass_coefficient > 0.)
+              std::fill_n(&hourglass_corner_force[c * n_vertices * dim], n_vertices * dim, 0.);
+            continue;
+          }
         double x[n_vertices][dim], v[n_vertices][dim];
         gather(c, position, x);
         gather(c, velocity, v);
@@ -925,8 +971,7 @@ namespace shism
         const double Q   = div < 0. ? linear_viscosity * cs -
                                       quadratic_viscosity * L * div :
                                       0.;
-        if (!(has_void && kinematics.empty[c])) // void sets no time step
-          dt_min = std::min(dt_min, L / (Q + std::sqrt(Q * Q + cs * cs)));
+        dt_min = std::min(dt_min, L / (Q + std::sqrt(Q * Q + cs * cs)));
       }
     local_time_step = dt_min;
     condense_and_compress(force);

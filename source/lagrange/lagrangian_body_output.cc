@@ -300,9 +300,10 @@ namespace shism
           {
             // the material of a body with void: each cell's range in x_d,
             // shrunk to its volume fraction from either side (exact for an
-            // interface normal to x_d in a mesh of boxes)
+            // interface normal to x_d in a mesh of boxes); slivers below
+            // the minimum volume fraction (debris without stress) left out
             const double phi = state.volume_fraction[c];
-            if (!(phi > 0.))
+            if (!(phi >= minimum_volume_fraction))
               continue;
             for (unsigned int d = 0; d < dim; ++d)
               {
@@ -419,7 +420,7 @@ namespace shism
     v_min.fill(std::numeric_limits<double>::infinity());
     v_max.fill(-std::numeric_limits<double>::infinity());
     for (unsigned int i = 0; i < inverse_mass.size(); ++i)
-      if (mass.local_element(i) > 0.)
+      if (mass.local_element(i) > 1e-12 * full_node_mass) // not debris (remap)
         {
           const unsigned int d = dof_component[i];
           v_min[d]             = std::min(v_min[d], velocity.local_element(i));
@@ -433,6 +434,39 @@ namespace shism
     for (unsigned int d = 0; d < dim; ++d)
       s << " [" << v_min[d] << ", " << v_max[d] << "]";
     s << " m/s";
+    if (chord_origin)
+      {
+        // chords along each axis through the origin point
+        std::array<double, dim> chord{};
+        for (unsigned int c = 0; c < state.size(); ++c)
+          {
+            double x[n_vertices][dim];
+            gather(c, position, x);
+            std::array<double, dim> lo, hi;
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                lo[d] = hi[d] = x[0][d];
+                for (unsigned int k = 1; k < n_vertices; ++k)
+                  {
+                    lo[d] = std::min(lo[d], x[k][d]);
+                    hi[d] = std::max(hi[d], x[k][d]);
+                  }
+              }
+            for (unsigned int d = 0; d < dim; ++d)
+              {
+                bool crossed = true;
+                for (unsigned int j = 0; j < dim; ++j)
+                  if (j != d)
+                    crossed = crossed && lo[j] <= (*chord_origin)[j] && (*chord_origin)[j] < hi[j];
+                if (crossed)
+                  chord[d] += state.volume_fraction[c] * (hi[d] - lo[d]);
+              }
+          }
+        s << "\nmaterial chords of " << body_name << " =";
+        for (unsigned int d = 0; d < dim; ++d)
+          s << ' ' << chord[d];
+        s << " m";
+      }
     return s.str();
   }
 

@@ -22,10 +22,16 @@ namespace shism
     // mass (and the volume fractions), then the specific fields it carries
     // (doc/ale.md)
     std::vector<double> density_new, new_mass(n_cells);
+    // cells that hold void before or after the remap (momentum, below)
+    std::vector<double> theta(n_cells, 1.);
     if (has_void)
       {
+        for (unsigned int c = 0; c < n_cells; ++c)
+          theta[c] = state.volume_fraction[c];
         extend_velocity_into_void();
         remap_material(new_mass, density_new);
+        for (unsigned int c = 0; c < n_cells; ++c)
+          theta[c] = std::min(theta[c], state.volume_fraction[c]);
       }
     else
       {
@@ -75,11 +81,16 @@ namespace shism
             [&](unsigned int c, double v) { state.history_of(c)[h] = v; });
 
     // Momentum. The cell velocity u_c = sum_k w_ck v_k (lumped-mass
-    // weights) is remapped as a specific field; the nodes then take the
-    // change of their cells' velocities, weighted by the new corner masses:
-    //   m'_k v'_k = m'_k v_k + sum_c w'_ck M'_c (u'_c - sum_j w'_cj v_j).
-    // This conserves momentum exactly and leaves the velocities alone when
-    // the mesh does not move.
+    // weights) is remapped as a specific field, and each cell hands its new
+    // momentum M'_c u'_c to its nodes by the new corner masses:
+    //   m'_k v'_k = sum_c w'_ck M'_c (theta_c v_k + u'_c - theta_c sum_j w'_cj v_j).
+    // Any theta_c conserves momentum exactly (the theta terms of a cell sum
+    // to zero over its nodes). Where the material fills the cell, theta = 1:
+    // the nodes take the change of their cells' velocities, which leaves
+    // the velocities alone when the mesh does not move. In a cell holding
+    // void, theta = 0: its nodes take its velocity, so that a node of
+    // little mass (at an interface) gets a mean of bounded cell velocities
+    // and not the difference of two small momenta.
     std::vector<std::array<double, 1u << dim>> w_old(n_cells), w_new(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       {
@@ -93,8 +104,8 @@ namespace shism
     for (unsigned int i = 0; i < n_owned; ++i)
       kinetic_before += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
 
-    VectorType momentum_change;
-    momentum_change.reinit(velocity);
+    VectorType momentum;
+    momentum.reinit(velocity);
     mass = 0.;
     // per cell and component: the cell velocity with the old weights
     // (remapped) and with the new ones (what the nodes have now)
@@ -121,23 +132,26 @@ namespace shism
         cell_remap->remap_specific(component, u_new, r);
         outflow_momentum[d] += cell_remap->outflow();
         for (unsigned int c = 0; c < n_cells; ++c)
-          for (unsigned int k = 0; k < n_vertices; ++k)
-            {
-              const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
-              momentum_change.local_element(dof) +=
-                w_new[c][k] * new_mass[c] * (u_new[c] - u_here[c][d]);
-              mass.local_element(dof) += w_new[c][k] * new_mass[c];
-            }
+          {
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              {
+                const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
+                const double       m   = w_new[c][k] * new_mass[c];
+                momentum.local_element(dof) +=
+                  m * (theta[c] * velocity.local_element(dof) + u_new[c] - theta[c] * u_here[c][d]);
+                mass.local_element(dof) += m;
+              }
+          }
       }
     condense_and_compress(mass);
-    condense_and_compress(momentum_change);
+    condense_and_compress(momentum);
     double kinetic_after = 0.;
     for (unsigned int i = 0; i < n_owned; ++i)
       {
         const double m  = mass.local_element(i);
         inverse_mass[i] = !is_constrained[i] && m > 0. ? 1. / m : 0.;
         if (inverse_mass[i] > 0. && !velocity_is_set[i])
-          velocity.local_element(i) += momentum_change.local_element(i) * inverse_mass[i];
+          velocity.local_element(i) = momentum.local_element(i) * inverse_mass[i];
         kinetic_after += 0.5 * m * std::pow(velocity.local_element(i), 2);
       }
     // the kinetic energy lost, including what left with outflowing mass
@@ -200,6 +214,10 @@ namespace shism
     VectorType         sum, count;
     sum.reinit(velocity);
     count.reinit(velocity);
+    // a node lighter than this (round-off debris of emptied cells) counts as
+    // void: its momentum is below 1e-12 of a full node's
+    const double light = 1e-12 * full_node_mass;
+    auto massive = [&](const unsigned int dof) { return mass.local_element(dof) > light; };
     for (unsigned int c = 0; c < state.size(); ++c)
       {
         const unsigned int *dofs = &cell_dofs[c * n_vertices * dim];
@@ -208,7 +226,7 @@ namespace shism
             double       v_sum    = 0.;
             unsigned int n_massive = 0;
             for (unsigned int k = 0; k < n_vertices; ++k)
-              if (mass.local_element(dofs[k * dim + d]) > 0.)
+              if (massive(dofs[k * dim + d]))
                 {
                   v_sum += velocity.local_element(dofs[k * dim + d]);
                   ++n_massive;
@@ -216,7 +234,7 @@ namespace shism
             if (n_massive == 0 || n_massive == n_vertices)
               continue;
             for (unsigned int k = 0; k < n_vertices; ++k)
-              if (!(mass.local_element(dofs[k * dim + d]) > 0.))
+              if (!massive(dofs[k * dim + d]))
                 {
                   sum.local_element(dofs[k * dim + d]) += v_sum / n_massive;
                   count.local_element(dofs[k * dim + d]) += 1.;
@@ -224,7 +242,7 @@ namespace shism
           }
       }
     for (unsigned int i = 0; i < n_owned; ++i)
-      if (!(mass.local_element(i) > 0.) && !is_constrained[i] && !velocity_is_set[i])
+      if (!massive(i) && !is_constrained[i] && !velocity_is_set[i])
         velocity.local_element(i) =
           count.local_element(i) > 0. ? sum.local_element(i) / count.local_element(i) : 0.;
     velocity.update_ghost_values();

@@ -167,5 +167,7 @@ namespace shism
     std::vector<double> carrier_flux, carrier_old, carrier_new;
     /// per cell: the neighbour a speck of material is handed to, or -1
     std::vector<int> remnant_target;
+    /// per cell: held void before the remap (remap_volume_fraction)
+    std::vector<char> mixed;
   };
 } // namespace shism

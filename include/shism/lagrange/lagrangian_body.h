@@ -26,6 +26,7 @@
 #include <shism/mesh/mesh_builder.h>
 
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -297,6 +298,10 @@ namespace shism
       CellRemap<dim>::Reconstruction::limited_linear;
     MaterialRegion<dim> material_region;
     bool                has_void = false;
+    double              minimum_volume_fraction = 1e-3;
+    std::optional<dealii::Point<dim>> chord_origin;
+    /// the largest nodal mass at t = 0 (the scale of "light" nodes)
+    double              full_node_mass = 0.;
     std::unique_ptr<dealii::FunctionParser<dim>> tracking_displacement;
     /// index of the history variable "failed" (fractured material opens
     /// void), or n_history if the material has none
