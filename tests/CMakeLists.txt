@@ -210,6 +210,12 @@ add_test(NAME ale_block_translation_oblique
   translation ${CMAKE_SOURCE_DIR}/prm/ale/block-translation-oblique.prm --body block
   --centroid 20 20 --velocity 0.4 0.2 --perimeter 80 --cell 1 --width 3 --conservation-only
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# the aluminium piston on an Eulerian mesh tracking the piston: the fronts
+# in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %
+shism_test(ale_piston_aluminium_eulerian_wave_positions
+  fronts ${CMAKE_SOURCE_DIR}/prm/ale/piston-aluminium-eulerian.prm
+  --thresholds 14.786 64.786 --exact 0.0326035 0.0275275 --rel-tol 0.02
+  --max-energy-error 0.005)
 # the copper Taylor bar on an Eulerian mesh with void around it, 0.2 mm
 # cells: radius and length within 3 % of the converged Lagrangian values
 # 7.225 mm and 21.425 mm (Foulk et al. 2021, ../shared/validation/benchmarks.md)

@@ -234,7 +234,7 @@ namespace shism
     for (unsigned int c = 0; c < state.size(); ++c)
       {
         double X[n_vertices][dim], v[n_vertices][dim];
-        gather(c, reference_position, X);
+        gather(c, eulerian ? position : reference_position, X);
         gather(c, velocity, v);
         for (unsigned int a = 0; a < n_vertices; ++a)
           if ((a & 1u) == 0)

@@ -165,9 +165,10 @@ namespace shism
     double
     minimal_cell_diameter() const;
 
-    /// The largest reference x at which the x velocity crosses `threshold`
-    /// (interpolated along the cells' x edges); -infinity if nowhere. Tracks
-    /// a wave front running in +x.
+    /// The largest reference x (current x for an Eulerian body: the lab
+    /// frame) at which the x velocity crosses `threshold` (interpolated
+    /// along the cells' x edges); -infinity if nowhere. Tracks a wave front
+    /// running in +x.
     double
     velocity_front(double threshold) const;
 
