@@ -125,6 +125,7 @@ namespace shism
         try
           {
             function->initialize(dim == 2 ? "x,y" : "x,y,z", expression, {{"pi", M_PI}});
+            function->value(Point<dim>()); // the parser reads the expression here
           }
         catch (const ExceptionBase &)
           {
