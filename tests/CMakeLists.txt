@@ -216,6 +216,12 @@ shism_test(ale_piston_aluminium_eulerian_wave_positions
   fronts ${CMAKE_SOURCE_DIR}/prm/ale/piston-aluminium-eulerian.prm
   --thresholds 14.786 64.786 --exact 0.0326035 0.0275275 --rel-tol 0.02
   --max-energy-error 0.005)
+# and on an ALE mesh: Lagrangian piston face, a 20 mm band placed by
+# equipotential smoothing, Eulerian beyond; the same exact fronts
+shism_test(ale_piston_aluminium_ale_wave_positions
+  fronts ${CMAKE_SOURCE_DIR}/prm/ale/piston-aluminium-ale.prm
+  --thresholds 14.786 64.786 --exact 0.0326035 0.0275275 --rel-tol 0.02
+  --max-energy-error 0.005)
 # the copper Taylor bar on an Eulerian mesh with void around it, 0.2 mm
 # cells: radius and length within 3 % of the converged Lagrangian values
 # 7.225 mm and 21.425 mm (Foulk et al. 2021, ../shared/validation/benchmarks.md)

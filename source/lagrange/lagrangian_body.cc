@@ -93,11 +93,30 @@ namespace shism
     prm.enter_subsection("ALE");
     prm.declare_entry("Mesh motion",
                       "lagrangian",
-                      Patterns::Selection("lagrangian|eulerian"),
+                      Patterns::Selection("lagrangian|eulerian|ale"),
                       "lagrangian: the mesh moves with the material; "
                       "eulerian: after the Lagrangian step the nodes return to "
                       "their reference positions and the state is remapped "
-                      "(flux form, doc/ale.md). One MPI rank so far.");
+                      "(flux form, doc/ale.md); ale: the nodes of the "
+                      "'Lagrangian boundary ids' stay where the Lagrangian "
+                      "step put them, the nodes within 'Band width' of them "
+                      "(in the reference configuration) are placed by "
+                      "equipotential smoothing, the rest are Eulerian. One MPI "
+                      "rank so far.");
+    prm.declare_entry("Lagrangian boundary ids",
+                      "",
+                      Patterns::List(Patterns::Integer(0, 255)),
+                      "ale: boundaries whose nodes move with the material.");
+    prm.declare_entry("Band width",
+                      "0",
+                      Patterns::Double(0.),
+                      "ale: reference distance from the Lagrangian nodes "
+                      "within which nodes are smoothed, m.");
+    prm.declare_entry("Smoothing sweeps",
+                      "2",
+                      Patterns::Integer(1, 100),
+                      "ale: fixed-point sweeps of the equipotential smoothing "
+                      "per remap (frozen metric, CG + AMG each).");
     prm.declare_entry("Remap interval",
                       "1",
                       Patterns::Integer(1),
@@ -193,7 +212,13 @@ namespace shism
     damping               = prm.get_double("Damping");
     prm.leave_subsection();
     prm.enter_subsection("ALE");
-    eulerian       = prm.get("Mesh motion") == "eulerian";
+    eulerian       = prm.get("Mesh motion") != "lagrangian";
+    smoothed_band  = prm.get("Mesh motion") == "ale";
+    lagrangian_ids = parse_id_list(prm.get("Lagrangian boundary ids"),
+                                   "Lagrangian boundary ids",
+                                   {context.file, context.section + "/ALE"});
+    band_width       = prm.get_double("Band width");
+    smoothing_sweeps = prm.get_integer("Smoothing sweeps");
     remap_interval = prm.get_integer("Remap interval");
     const std::string reconstruction = prm.get("Reconstruction");
     remap_reconstruction =
@@ -536,6 +561,9 @@ namespace shism
             }
         }
     }
+
+    if (smoothed_band)
+      setup_smoothing_band();
 
     // initial velocity at every locally relevant dof
     {

@@ -382,7 +382,18 @@ namespace shism
       {
         const std::string reconstruction[] = {"first order", "linear", "limited linear"};
         std::ostringstream a;
-        a << "  ALE: Eulerian mesh, remap every " << remap_interval << " step(s), "
+        a << "  ALE: ";
+        if (smoothed_band)
+          {
+            a << "Lagrangian boundary ids";
+            for (const auto id : lagrangian_ids)
+              a << ' ' << id;
+            a << ", a band of " << band_width << " m placed by equipotential smoothing ("
+              << smoothing_sweeps << " sweep(s), CG + AMG), Eulerian beyond";
+          }
+        else
+          a << "Eulerian mesh";
+        a << ", remap every " << remap_interval << " step(s), "
           << reconstruction[static_cast<int>(remap_reconstruction)]
           << " reconstruction; material region: " << material_region.description();
         lines.push_back(a.str());

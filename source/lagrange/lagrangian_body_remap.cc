@@ -1,3 +1,4 @@
+#include <shism/base/input_error.h>
 #include <shism/lagrange/lagrangian_body.h>
 #include <shism/lagrange/q1_geometry.h>
 
@@ -15,6 +16,16 @@ namespace shism
     const auto         r            = remap_reconstruction;
     VectorType target;
     eulerian_positions(t, target);
+    if (smoothed_band)
+      {
+        // Lagrangian nodes stay; the band starts from where the Lagrangian
+        // step put it and is smoothed between them and the Eulerian nodes
+        for (unsigned int l = 0; l < node_class.size(); ++l)
+          if (node_class[l] != 0)
+            target.local_element(l) = position.local_element(l);
+        target.update_ghost_values();
+        smoother->smooth(target, smoothing_sweeps, 1e-8);
+      }
     cell_remap->set_motion(position.begin(), target.begin());
     const auto &old_cells = cell_remap->old_cells();
     const auto &new_cells = cell_remap->new_cells();
@@ -247,6 +258,79 @@ namespace shism
           count.local_element(i) > 0. ? sum.local_element(i) / count.local_element(i) : 0.;
     velocity.update_ghost_values();
     distribute_constraints(velocity);
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::setup_smoothing_band()
+  {
+    const auto &part    = *position.get_partitioner();
+    const auto  all_ids = boundary_ids();
+    for (const unsigned int id : lagrangian_ids)
+      if (!all_ids.count(id))
+        {
+          std::string ids;
+          for (const auto i : all_ids)
+            ids += (ids.empty() ? "" : ", ") + std::to_string(i);
+          throw InputError::for_entry(context.file,
+                                      context.section + "/ALE",
+                                      "Lagrangian boundary ids",
+                                      "the mesh has no boundary id " + std::to_string(id),
+                                      "ids of the mesh: " + ids);
+        }
+    const unsigned int n_local = part.locally_owned_size() + part.n_ghost_indices();
+    node_class.assign(n_local, 0);
+    std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
+    auto local = [&](const unsigned int d, const unsigned int v) {
+      return part.global_to_local(dof_indices[fe.component_to_system_index(d, v)]);
+    };
+    // the Lagrangian nodes: every vertex of a face on one of the ids
+    std::map<unsigned int, Point<dim>> lagrangian_vertices;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        {
+          cell->get_dof_indices(dof_indices);
+          for (const unsigned int f : cell->face_indices())
+            if (cell->face(f)->at_boundary() &&
+                std::count(lagrangian_ids.begin(), lagrangian_ids.end(), cell->face(f)->boundary_id()))
+              for (unsigned int k = 0; k < GeometryInfo<dim>::vertices_per_face; ++k)
+                {
+                  const unsigned int v = GeometryInfo<dim>::face_to_cell_vertices(f, k);
+                  lagrangian_vertices[cell->vertex_index(v)] = cell->vertex(v);
+                  for (unsigned int d = 0; d < dim; ++d)
+                    node_class[local(d, v)] = 1;
+                }
+        }
+    // the band: within band_width of a Lagrangian node (reference positions)
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        {
+          cell->get_dof_indices(dof_indices);
+          for (unsigned int v = 0; v < n_vertices; ++v)
+            {
+              if (node_class[local(0, v)] == 1)
+                continue;
+              double distance = std::numeric_limits<double>::infinity();
+              for (const auto &[index, p] : lagrangian_vertices)
+                distance = std::min(distance, cell->vertex(v).distance(p));
+              if (distance < band_width)
+                for (unsigned int d = 0; d < dim; ++d)
+                  node_class[local(d, v)] = 2;
+            }
+        }
+    // the smoother's unknowns: band dofs without a velocity condition (those
+    // move as the condition says) and not hanging
+    std::vector<char> free_dof(n_local, 0);
+    for (unsigned int l = 0; l < n_local; ++l)
+      free_dof[l] = node_class[l] == 2 && !(l < velocity_is_set.size() && velocity_is_set[l]) &&
+                    !hanging_node_constraints.is_constrained(part.local_to_global(l));
+    for (unsigned int l = 0; l < n_local; ++l)
+      if (node_class[l] == 2 && !free_dof[l])
+        node_class[l] = 1;
+    smoother = std::make_unique<MeshSmoother<dim>>(dof_handler,
+                                                   hanging_node_constraints,
+                                                   position.get_partitioner(),
+                                                   free_dof);
   }
 
   template <int dim>

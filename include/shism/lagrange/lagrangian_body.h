@@ -15,6 +15,7 @@
 
 #include <shism/ale/cell_remap.h>
 #include <shism/ale/material_region.h>
+#include <shism/ale/mesh_smoother.h>
 #include <shism/ale/remap_topology.h>
 #include <shism/base/geometry.h>
 #include <shism/contact/surface_extract.h>
@@ -263,6 +264,10 @@ namespace shism
     /// moves with it in the Lagrangian step.
     void
     extend_velocity_into_void();
+    /// ale mesh motion: the node classes (Lagrangian, band, Eulerian) and
+    /// the smoother of the band.
+    void
+    setup_smoothing_band();
     /// Where the Eulerian nodes are at time t: reference positions plus the
     /// tracking displacement.
     void
@@ -293,7 +298,14 @@ namespace shism
     double quadratic_viscosity;
     double hourglass_coefficient;
     double damping;
-    bool   eulerian = false;
+    bool   eulerian = false; ///< the mesh is remapped (eulerian or ale)
+    bool   smoothed_band = false; ///< ale: Lagrangian nodes, a smoothed band
+    std::vector<unsigned int> lagrangian_ids;
+    double                    band_width       = 0.;
+    unsigned int              smoothing_sweeps = 2;
+    /// per locally relevant dof: 0 Eulerian, 1 Lagrangian, 2 band
+    std::vector<unsigned char>          node_class;
+    std::unique_ptr<MeshSmoother<dim>> smoother;
     unsigned int remap_interval = 1;
     typename CellRemap<dim>::Reconstruction remap_reconstruction =
       CellRemap<dim>::Reconstruction::limited_linear;
