@@ -420,6 +420,7 @@ namespace shism
     double dt            = 0.;
     double step_seconds  = 0.; // the time steps alone, for the grind time
     double largest_drift = 0.; // of the energy balance, J
+    double smallest_quality = 1.; // the smallest scaled Jacobian of any history row
     try
       {
         while (t < end_time * (1. - 1e-12) &&
@@ -488,6 +489,7 @@ namespace shism
                               penetration_ratio);
                 largest_drift = std::max(largest_drift,
                                          std::abs(l.balance() - initial.balance()));
+                smallest_quality = std::min(smallest_quality, l.min_scaled_jacobian);
                 if (!std::isfinite(energy_error) ||
                     (step >= energy_check_start &&
                      !(std::abs(energy_error) <= energy_error_limit)))
@@ -535,6 +537,7 @@ namespace shism
     result.energy_error = energy_scale > 0. ? largest_drift / energy_scale : 0.;
     result.steps        = step;
     result.time         = t;
+    result.min_scaled_jacobian = smallest_quality;
     result.completed    = true;
     result.grind_time =
       step_seconds / std::max(1., static_cast<double>(result.cells) * step);
@@ -614,7 +617,7 @@ namespace shism
                  << " s per zone-cycle (time steps only)\nzone-cycles per second = "
                  << 1. / result.grind_time
                  << "\nlargest relative energy error = " << result.energy_error
-                 << '\n'
+                 << "\nsmallest scaled Jacobian = " << result.min_scaled_jacobian << '\n'
                  << post.str();
             if (result.error >= 0.)
               *out << "error = " << result.error << " (" << error_norm << " of "

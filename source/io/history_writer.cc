@@ -13,7 +13,7 @@ namespace shism
            "external_work,contact_work,remap_dissipation,outflow_energy,"
            "energy_error,momentum_x,momentum_y,momentum_z,mass,outflow_mass,"
            "mass_error,penetration_ratio,outflow_momentum_x,outflow_momentum_y,"
-           "outflow_momentum_z\n";
+           "outflow_momentum_z,min_scaled_jacobian\n";
   }
 
   void
@@ -35,7 +35,8 @@ namespace shism
         << l.momentum[2] << ',' << l.mass << ',' << l.outflow_mass << ','
         << mass_error << ','
         << penetration_ratio << ',' << l.outflow_momentum[0] << ','
-        << l.outflow_momentum[1] << ',' << l.outflow_momentum[2] << '\n';
+        << l.outflow_momentum[1] << ',' << l.outflow_momentum[2] << ','
+        << l.min_scaled_jacobian << '\n';
     out.unsetf(std::ios::floatfield);
   }
 

@@ -1379,10 +1379,17 @@ namespace shism
         l.kinetic += 0.5 * m * v * v;
         l.momentum[dof_component[i]] += m * v;
       }
+    double quality = 1.;
     for (unsigned int c = 0; c < state.size(); ++c)
       {
         l.internal += state.mass[c] * state.specific_internal_energy[c];
         l.mass += state.mass[c];
+        double x[n_vertices][dim];
+        gather(c, position, x);
+        if constexpr (dim == 2)
+          quality = std::min(quality, q1::min_scaled_jacobian_2d(x));
+        else
+          quality = std::min(quality, q1::min_scaled_jacobian_3d(x));
       }
     l.hourglass     = hourglass_work;
     l.viscous       = viscous_work;
@@ -1425,6 +1432,7 @@ namespace shism
     g.momentum      = {{values[6], values[7], values[8]}};
     g.outflow_momentum = {{sums[13], sums[14], sums[15]}};
     g.mass          = mass_sum;
+    g.min_scaled_jacobian = Utilities::MPI::min(quality, communicator);
     return g;
   }
 

@@ -25,6 +25,7 @@ namespace shism
     double       h            = 0.;       ///< largest reference cell diameter
     double       error        = -1.;      ///< against the exact solution
     double       energy_error = 0.;       ///< largest |relative| seen
+    double       min_scaled_jacobian = 1.; ///< smallest over the history rows
   };
 
   /**

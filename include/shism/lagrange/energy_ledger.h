@@ -1,5 +1,6 @@
 #pragma once
 
+#include <algorithm>
 #include <array>
 
 namespace shism
@@ -23,6 +24,8 @@ namespace shism
     /// where no force acts)
     std::array<double, 3> outflow_momentum{{0., 0., 0.}};
     double                mass = 0.;
+    /// mesh quality: the smallest scaled corner Jacobian (1 for squares)
+    double                min_scaled_jacobian = 1.;
 
     /// Everything the body holds or has dissipated, minus the work done on
     /// it by loads, boundary conditions and contact (the artificial
@@ -54,6 +57,7 @@ namespace shism
           outflow_momentum[d] += other.outflow_momentum[d];
         }
       mass += other.mass;
+      min_scaled_jacobian = std::min(min_scaled_jacobian, other.min_scaled_jacobian);
       return *this;
     }
   };

@@ -101,6 +101,49 @@ namespace shism
       return 0.25 * m;
     }
 
+    /// The smallest scaled Jacobian over the corners: the corner's
+    /// Jacobian over the product of its edge lengths (1 for a square,
+    /// <= 0 for an inverted corner).
+    inline double
+    min_scaled_jacobian_2d(const double (&x)[4][2])
+    {
+      double m = 1.;
+      for (unsigned int k = 0; k < 4; ++k)
+        {
+          const double *p = x[ccw[k]];
+          const double *a = x[ccw[(k + 1) % 4]];
+          const double *b = x[ccw[(k + 3) % 4]];
+          const double  ea[2] = {a[0] - p[0], a[1] - p[1]}, eb[2] = {b[0] - p[0], b[1] - p[1]};
+          const double  lengths = std::sqrt((ea[0] * ea[0] + ea[1] * ea[1]) *
+                                           (eb[0] * eb[0] + eb[1] * eb[1]));
+          m = std::min(m, lengths > 0. ? (ea[0] * eb[1] - ea[1] * eb[0]) / lengths : 0.);
+        }
+      return m;
+    }
+
+    inline double
+    min_scaled_jacobian_3d(const double (&x)[8][3])
+    {
+      double m = 1.;
+      for (unsigned int v = 0; v < 8; ++v)
+        {
+          double e[3][3], product = 1.;
+          for (unsigned int d = 0; d < 3; ++d)
+            {
+              const unsigned int w = v ^ (1u << d);
+              const double       s = xi(v, d) < 0 ? 1. : -1.;
+              for (unsigned int i = 0; i < 3; ++i)
+                e[d][i] = s * (x[w][i] - x[v][i]);
+              product *= std::sqrt(e[d][0] * e[d][0] + e[d][1] * e[d][1] + e[d][2] * e[d][2]);
+            }
+          const double det = e[0][0] * (e[1][1] * e[2][2] - e[1][2] * e[2][1]) -
+                             e[1][0] * (e[0][1] * e[2][2] - e[0][2] * e[2][1]) +
+                             e[2][0] * (e[0][1] * e[1][2] - e[0][2] * e[1][1]);
+          m = std::min(m, product > 0. ? det / product : 0.);
+        }
+      return m;
+    }
+
     inline double
     min_corner_jacobian_3d(const double (&x)[8][3])
     {
