@@ -297,17 +297,8 @@ namespace shism
     carrier_old.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       carrier_old[c] = phi[c] * cell_old[c].volume;
-    carrier_new  = carrier_old;
-    last_outflow = 0.;
-    for (unsigned int f = 0; f < n_faces; ++f)
-      {
-        const auto &face = topology.faces[f];
-        carrier_new[face.cells[0]] += carrier_flux[f];
-        if (face.cells[1] >= 0)
-          carrier_new[face.cells[1]] -= carrier_flux[f];
-        else
-          last_outflow -= carrier_flux[f];
-      }
+    carrier_new = carrier_old;
+    add_face_fluxes(carrier_flux, carrier_new);
     // Specks. A donor that gave away (almost) all its material keeps a
     // remnant (down to 1e-17 of a cell) whose density and specific values,
     // ratios of cancelling sums, are garbage, and corners of an oblique
@@ -367,6 +358,23 @@ namespace shism
   }
 
   template <int dim>
+  void
+  CellRemap<dim>::add_face_fluxes(const std::vector<double> &flux,
+                                  std::vector<double> &      amount) const
+  {
+    last_outflow = 0.;
+    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+      {
+        const auto &face = topology.faces[f];
+        amount[face.cells[0]] += flux[f];
+        if (face.cells[1] >= 0)
+          amount[face.cells[1]] -= flux[f];
+        else
+          last_outflow -= flux[f];
+      }
+  }
+
+  template <int dim>
   std::vector<double>
   CellRemap<dim>::transport(const std::vector<double> &u,
                             const Reconstruction       reconstruction,
@@ -378,17 +386,8 @@ namespace shism
     amount_old.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       amount_old[c] = u[c] * cell_old[c].volume;
-    amount_new   = amount_old;
-    last_outflow = 0.;
-    for (unsigned int f = 0; f < topology.faces.size(); ++f)
-      {
-        const auto &face = topology.faces[f];
-        amount_new[face.cells[0]] += flux[f];
-        if (face.cells[1] >= 0)
-          amount_new[face.cells[1]] -= flux[f];
-        else
-          last_outflow -= flux[f];
-      }
+    amount_new = amount_old;
+    add_face_fluxes(flux, amount_new);
     return flux;
   }
 
@@ -407,14 +406,12 @@ namespace shism
     for (unsigned int c = 0; c < n_cells; ++c)
       amount[c] = carrier_old[c] * q[c];
     std::vector<double> flux(topology.faces.size(), 0.);
-    last_outflow = 0.;
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
         const int donor = this->donor(f);
         if (donor < 0 || carrier_flux[f] == 0.)
           continue;
         // the carrier's flux takes q reconstructed at the swept region's
-        // centroid: a uniform q stays uniform whatever the carrier does
         // centroid: a uniform q stays uniform whatever the carrier does.
         // The centroid of a swept region of small net volume (a face that
         // turns sweeps two lobes of opposite sign) lies anywhere, so the
@@ -439,14 +436,9 @@ namespace shism
                 }
             qf = std::clamp(qf, lo, hi);
           }
-        flux[f]          = carrier_flux[f] * qf;
-        const auto &face = topology.faces[f];
-        amount[face.cells[0]] += flux[f];
-        if (face.cells[1] >= 0)
-          amount[face.cells[1]] -= flux[f];
-        else
-          last_outflow -= flux[f];
+        flux[f] = carrier_flux[f] * qf;
       }
+    add_face_fluxes(flux, amount);
     // a speck's amount follows its carrier (remap_volume_fraction)
     for (unsigned int c = 0; c < remnant_target.size(); ++c)
       if (remnant_target[c] >= 0)

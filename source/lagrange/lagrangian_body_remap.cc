@@ -2,6 +2,8 @@
 #include <shism/lagrange/lagrangian_body.h>
 #include <shism/lagrange/q1_geometry.h>
 
+#include <map>
+
 namespace shism
 {
   using namespace dealii;

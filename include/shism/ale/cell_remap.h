@@ -136,6 +136,11 @@ namespace shism
     std::vector<double>
     face_fluxes(const std::vector<double> &u, Reconstruction reconstruction) const;
 
+    /// Add each face's flux to the cell it points into and take it from
+    /// the other (outflow where that is outside); sets outflow().
+    void
+    add_face_fluxes(const std::vector<double> &flux, std::vector<double> &amount) const;
+
     /// The amounts (u V) of the density u before and after the remap;
     /// returns the face fluxes.
     std::vector<double>
