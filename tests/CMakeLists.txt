@@ -210,6 +210,14 @@ add_test(NAME ale_block_translation_oblique
   translation ${CMAKE_SOURCE_DIR}/prm/ale/block-translation-oblique.prm --body block
   --centroid 20 20 --velocity 0.4 0.2 --perimeter 80 --cell 1 --width 3 --conservation-only
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# a block at rest under an Eulerian mesh that tracks the centre of mass of
+# another body flying at (0.4, 0.2) c: mesh offset = its displacement, the
+# block's mass exact, centroid within 0.1 cell, velocity still zero
+add_test(NAME ale_block_at_rest_tracked
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  tracking ${CMAKE_SOURCE_DIR}/prm/ale/block-at-rest-tracked.prm --body block
+  --centroid 120 70 --velocity 0.4 0.2 --cell 1
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the aluminium piston on an Eulerian mesh tracking the piston: the fronts
 # in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %
 shism_test(ale_piston_aluminium_eulerian_wave_positions
@@ -220,6 +228,12 @@ shism_test(ale_piston_aluminium_eulerian_wave_positions
 # equipotential smoothing, Eulerian beyond; the same exact fronts
 shism_test(ale_piston_aluminium_ale_wave_positions
   fronts ${CMAKE_SOURCE_DIR}/prm/ale/piston-aluminium-ale.prm
+  --thresholds 14.786 64.786 --exact 0.0326035 0.0275275 --rel-tol 0.02
+  --max-energy-error 0.005)
+# and with the piston face 'prescribed': its nodes go to x = u_p t and slide
+# along the face by up to 0.8 cell at each remap; the same exact fronts
+shism_test(ale_piston_aluminium_sliding_wave_positions
+  fronts ${CMAKE_SOURCE_DIR}/prm/ale/piston-aluminium-sliding.prm
   --thresholds 14.786 64.786 --exact 0.0326035 0.0275275 --rel-tol 0.02
   --max-energy-error 0.005)
 # the copper Taylor bar on an Eulerian mesh with void around it, 0.2 mm

@@ -63,6 +63,35 @@ def translation(args):
         fail(f"volume fraction outside [0, 1]: {m['phi']}")
 
 
+def tracking(args):
+    """A block at rest on an Eulerian mesh that tracks another body moving
+    at a known velocity: the mesh offset equal to that body's displacement,
+    the block's mass exact, its centroid in place, its velocity still zero."""
+    out = run([args.shism, args.scene])
+    with open(output_directory(args.scene) + "/history.csv") as f:
+        history = list(csv.DictReader(f))
+    t = float(history[-1]["time"])
+    mass = max(abs(float(r["mass_error"])) for r in history)
+    m = re.search(rf"mesh offset of {args.body} = (.*) m", out)
+    if not m:
+        fail(f"no mesh offset of {args.body} in the output")
+    offset = [float(v) for v in m.group(1).split()]
+    expected = [v * t for v in args.velocity]
+    offset_error = max(abs(a - b) for a, b in zip(offset, expected)) / max(map(abs, expected))
+    block = material_line(out, args.body)
+    shift = max(abs(a - b) for a, b in zip(block["centroid"], args.centroid)) / args.cell
+    speed = max(max(abs(lo), abs(hi)) for lo, hi in block["velocity"])
+    print(f"mesh offset {offset} against {expected} (relative error {offset_error:.2e}), "
+          f"mass {mass:.2e}, centroid off by {shift:.2e} cells, {block['mixed']} mixed cells, "
+          f"largest speed of the block {speed:.2e}")
+    checks = [("mesh offset", offset_error, 1e-12), ("mass", mass, 1e-12),
+              ("centroid", shift, 0.1),
+              ("velocity extrema", speed, 1e-12 * max(map(abs, args.velocity)))]
+    for name, value, bound in checks:
+        if not value <= bound:
+            fail(f"{name}: {value} > {bound}")
+
+
 def chords(args):
     """The material chords of an ALE body with void (e.g. a rod's length
     and radius) against reference values, relative tolerance."""
@@ -115,13 +144,22 @@ def main():
     t.add_argument("--width", type=float, required=True, help="bound on the interface width, cells")
     t.add_argument("--conservation-only", action="store_true",
                    help="assert mass and momentum only (the other numbers are printed)")
+    k = sub.add_parser("tracking")
+    k.add_argument("scene")
+    k.add_argument("--body", required=True, help="the tracking body")
+    k.add_argument("--centroid", type=float, nargs="+", required=True,
+                   help="the block's centroid (at rest)")
+    k.add_argument("--velocity", type=float, nargs="+", required=True,
+                   help="of the tracked body")
+    k.add_argument("--cell", type=float, required=True, help="cell size")
     h = sub.add_parser("chords")
     h.add_argument("scene")
     h.add_argument("--body", required=True)
     h.add_argument("--expect", type=float, nargs="+", required=True)
     h.add_argument("--tol", type=float, required=True)
     args = p.parse_args()
-    {"conservation": conservation, "translation": translation, "chords": chords}[args.what](args)
+    {"conservation": conservation, "translation": translation, "tracking": tracking,
+     "chords": chords}[args.what](args)
     print("CHECK PASSED")
 
 

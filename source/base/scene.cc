@@ -181,7 +181,7 @@ namespace shism
     , verbose(verbose_)
   {
     ParameterHandler &prm = scene.prm;
-    auto check = [&](bool ok, const char *section, const char *entry,
+    auto check = [&](bool ok, const std::string &section, const char *entry,
                      const std::string &problem, const char *accepted) {
       if (!ok)
         throw InputError::for_entry(scene.file, section, entry, problem, accepted);
@@ -234,6 +234,14 @@ namespace shism
           communicator));
         prm.leave_subsection();
       }
+    for (const auto &body : bodies)
+      if (const std::string &followed = body->tracked_body_name(); !followed.empty())
+        check(std::find(scene.body_names.begin(), scene.body_names.end(), followed) !=
+                scene.body_names.end(),
+              SceneFile::body_section(body->name()) + "/ALE",
+              "Tracked body",
+              "no body named '" + followed + "'",
+              "one of the names in 'Bodies', or empty for the body itself");
     for (const auto &name : scene.contact_names)
       {
         prm.enter_subsection(SceneFile::contact_section(name));
@@ -375,6 +383,10 @@ namespace shism
       TimerOutput::Scope scope(timer, "setup - mesh, dofs, offline data");
       for (auto &body : bodies)
         body->setup(extra_refinement);
+      for (auto &body : bodies)
+        for (const auto &followed : bodies)
+          if (followed->name() == body->tracked_body_name())
+            body->track(*followed);
       for (auto &contact : contacts)
         {
           contact->setup(bodies);
@@ -449,6 +461,8 @@ namespace shism
                     }
                   for (auto &body : bodies)
                     body->end_step(t, dt, timer);
+                  for (auto &body : bodies)
+                    body->remap(t + dt, timer);
                 }
               catch (const SimulationFailure &)
                 {
@@ -573,6 +587,14 @@ namespace shism
         const std::string material = body->material_summary();
         if (!material.empty())
           post << material << '\n';
+        if (body->remapped())
+          {
+            const auto offset = body->tracking_offset(t);
+            post << "mesh offset of " << body->name() << " =";
+            for (unsigned int d = 0; d < dim; ++d)
+              post << ' ' << offset[d];
+            post << " m\n";
+          }
         if (!contacts.empty())
           {
             const EnergyLedger l = body->ledger();

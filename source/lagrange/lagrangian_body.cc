@@ -107,6 +107,22 @@ namespace shism
                       "",
                       Patterns::List(Patterns::Integer(0, 255)),
                       "ale: boundaries whose nodes move with the material.");
+    prm.declare_entry("Prescribed boundary ids",
+                      "",
+                      Patterns::List(Patterns::Integer(0, 255)),
+                      "ale: boundaries whose nodes are placed at positions "
+                      "supplied from outside at each remap: by 'Prescribed "
+                      "displacement', or by a module of the scene (the SHISM "
+                      "contact surface puts them at their partners on the "
+                      "penetrator's surface). Hanging nodes follow their "
+                      "masters.");
+    declare_function(prm,
+                     "Prescribed displacement",
+                     dim == 2 ? "0; 0" : "0; 0; 0",
+                     "ale: where the nodes of the 'Prescribed boundary ids' "
+                     "go at each remap: their displacement from the reference "
+                     "position, m, one expression of the reference position "
+                     "and t per component.");
     prm.declare_entry("Band width",
                       "0",
                       Patterns::Double(0.),
@@ -126,6 +142,19 @@ namespace shism
                       Patterns::Selection("limited linear|linear|first order"),
                       "Cell reconstruction of the remap: piecewise linear with "
                       "the Barth-Jespersen limiter, unlimited, or constant.");
+    prm.declare_entry("Tracking",
+                      "prescribed",
+                      Patterns::Selection("prescribed|centre of mass"),
+                      "How the Eulerian mesh translates: by 'Tracking "
+                      "displacement', or with the centre of mass of the "
+                      "'Tracked body' (its displacement since t = 0; in "
+                      "axisymmetry the axial component only, the axis stays "
+                      "on the axis).");
+    prm.declare_entry("Tracked body",
+                      "",
+                      Patterns::Anything(),
+                      "Tracking = centre of mass: the body followed (one of "
+                      "the scene's 'Bodies'); empty = this body.");
     declare_function(prm,
                      "Tracking displacement",
                      dim == 2 ? "0; 0" : "0; 0; 0",
@@ -217,6 +246,9 @@ namespace shism
     lagrangian_ids = parse_id_list(prm.get("Lagrangian boundary ids"),
                                    "Lagrangian boundary ids",
                                    {context.file, context.section + "/ALE"});
+    prescribed_ids = parse_id_list(prm.get("Prescribed boundary ids"),
+                                   "Prescribed boundary ids",
+                                   {context.file, context.section + "/ALE"});
     band_width       = prm.get_double("Band width");
     smoothing_sweeps = prm.get_integer("Smoothing sweeps");
     remap_interval = prm.get_integer("Remap interval");
@@ -227,6 +259,25 @@ namespace shism
                                         CellRemap<dim>::Reconstruction::limited_linear;
     const ParameterContext ale_context{context.file, context.section + "/ALE"};
     tracking_displacement = parse_function<dim>(prm, "Tracking displacement", dim, ale_context);
+    prescribed_displacement =
+      parse_function<dim>(prm, "Prescribed displacement", dim, ale_context);
+    if (prm.get("Tracking") == "centre of mass")
+      tracked_body = prm.get("Tracked body").empty() ? body_name : prm.get("Tracked body");
+    if (!prescribed_ids.empty() && !smoothed_band)
+      throw InputError::for_entry(context.file,
+                                  context.section + "/ALE",
+                                  "Prescribed boundary ids",
+                                  "prescribed nodes need a smoothed band between "
+                                  "them and the Eulerian nodes",
+                                  "empty, or Mesh motion = ale");
+    for (const unsigned int id : prescribed_ids)
+      if (std::count(lagrangian_ids.begin(), lagrangian_ids.end(), id))
+        throw InputError::for_entry(context.file,
+                                    context.section + "/ALE",
+                                    "Prescribed boundary ids",
+                                    "boundary id " + std::to_string(id) +
+                                      " is also a Lagrangian boundary id",
+                                    "ids that are not in 'Lagrangian boundary ids'");
     prm.enter_subsection("Material region");
     material_region.parse_parameters(prm,
                                      {context.file, context.section + "/ALE/Material region"});
@@ -1213,10 +1264,16 @@ namespace shism
           }
         throw SimulationFailure(detail);
       }
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::remap(const double t, TimerOutput &timer)
+  {
     if (eulerian && ++steps_since_remap == remap_interval)
       {
         TimerOutput::Scope scope(timer, "step - remap");
-        remap_to_reference(t + dt);
+        remap_to_reference(t);
         steps_since_remap = 0;
       }
   }

@@ -388,11 +388,21 @@ namespace shism
             a << "Lagrangian boundary ids";
             for (const auto id : lagrangian_ids)
               a << ' ' << id;
+            if (!prescribed_ids.empty())
+              {
+                a << ", prescribed boundary ids";
+                for (const auto id : prescribed_ids)
+                  a << ' ' << id;
+                a << " (" << prescribed_references.size() << " nodes, "
+                  << (prescribed_motion ? "placed by the scene" : "Prescribed displacement") << ")";
+              }
             a << ", a band of " << band_width << " m placed by equipotential smoothing ("
               << smoothing_sweeps << " sweep(s), CG + AMG), Eulerian beyond";
           }
         else
           a << "Eulerian mesh";
+        if (tracked)
+          a << ", tracking the centre of mass of " << tracked->name();
         a << ", remap every " << remap_interval << " step(s), "
           << reconstruction[static_cast<int>(remap_reconstruction)]
           << " reconstruction; material region: " << material_region.description();

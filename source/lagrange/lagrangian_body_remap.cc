@@ -20,11 +20,29 @@ namespace shism
     eulerian_positions(t, target);
     if (smoothed_band)
       {
-        // Lagrangian nodes stay; the band starts from where the Lagrangian
-        // step put it and is smoothed between them and the Eulerian nodes
+        // Lagrangian nodes stay, prescribed nodes go where they are told;
+        // the band starts from where the Lagrangian step put it and is
+        // smoothed between them and the Eulerian nodes
         for (unsigned int l = 0; l < node_class.size(); ++l)
           if (node_class[l] != 0)
             target.local_element(l) = position.local_element(l);
+        if (!prescribed_references.empty())
+          {
+            std::vector<Point<dim>> placed(prescribed_references.size());
+            if (prescribed_motion)
+              prescribed_motion(t, placed);
+            else
+              {
+                prescribed_displacement->set_time(t);
+                for (unsigned int i = 0; i < placed.size(); ++i)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    placed[i][d] = prescribed_references[i][d] +
+                                   prescribed_displacement->value(prescribed_references[i], d);
+              }
+            for (unsigned int i = 0; i < placed.size(); ++i)
+              for (unsigned int d = 0; d < dim; ++d)
+                target.local_element(prescribed_node_dofs[i][d]) = placed[i][d];
+          }
         target.update_ghost_values();
         smoother->smooth(target, smoothing_sweeps, 1e-8);
       }
@@ -268,52 +286,80 @@ namespace shism
   {
     const auto &part    = *position.get_partitioner();
     const auto  all_ids = boundary_ids();
-    for (const unsigned int id : lagrangian_ids)
-      if (!all_ids.count(id))
-        {
-          std::string ids;
-          for (const auto i : all_ids)
-            ids += (ids.empty() ? "" : ", ") + std::to_string(i);
-          throw InputError::for_entry(context.file,
-                                      context.section + "/ALE",
-                                      "Lagrangian boundary ids",
-                                      "the mesh has no boundary id " + std::to_string(id),
-                                      "ids of the mesh: " + ids);
-        }
+    for (const auto &[entry, list] : {std::pair{"Lagrangian boundary ids", &lagrangian_ids},
+                                      std::pair{"Prescribed boundary ids", &prescribed_ids}})
+      for (const unsigned int id : *list)
+        if (!all_ids.count(id))
+          {
+            std::string ids;
+            for (const auto i : all_ids)
+              ids += (ids.empty() ? "" : ", ") + std::to_string(i);
+            throw InputError::for_entry(context.file,
+                                        context.section + "/ALE",
+                                        entry,
+                                        "the mesh has no boundary id " + std::to_string(id),
+                                        "ids of the mesh: " + ids);
+          }
     const unsigned int n_local = part.locally_owned_size() + part.n_ghost_indices();
     node_class.assign(n_local, 0);
     std::vector<types::global_dof_index> dof_indices(fe.n_dofs_per_cell());
     auto local = [&](const unsigned int d, const unsigned int v) {
       return part.global_to_local(dof_indices[fe.component_to_system_index(d, v)]);
     };
-    // the Lagrangian nodes: every vertex of a face on one of the ids
-    std::map<unsigned int, Point<dim>> lagrangian_vertices;
+    // the Lagrangian (1) and prescribed (3) nodes: every vertex of a face
+    // on one of their ids
+    std::map<unsigned int, Point<dim>> anchored_vertices;
+    std::map<unsigned int, std::pair<std::array<unsigned int, dim>, Point<dim>>> prescribed;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned() || cell->is_ghost())
         {
           cell->get_dof_indices(dof_indices);
           for (const unsigned int f : cell->face_indices())
-            if (cell->face(f)->at_boundary() &&
-                std::count(lagrangian_ids.begin(), lagrangian_ids.end(), cell->face(f)->boundary_id()))
+            {
+              if (!cell->face(f)->at_boundary())
+                continue;
+              const auto   id = cell->face(f)->boundary_id();
+              const bool   is_prescribed =
+                std::count(prescribed_ids.begin(), prescribed_ids.end(), id) > 0;
+              if (!is_prescribed && !std::count(lagrangian_ids.begin(), lagrangian_ids.end(), id))
+                continue;
               for (unsigned int k = 0; k < GeometryInfo<dim>::vertices_per_face; ++k)
                 {
                   const unsigned int v = GeometryInfo<dim>::face_to_cell_vertices(f, k);
-                  lagrangian_vertices[cell->vertex_index(v)] = cell->vertex(v);
+                  anchored_vertices[cell->vertex_index(v)] = cell->vertex(v);
+                  // a vertex on both kinds of boundary stays Lagrangian
+                  if (is_prescribed && node_class[local(0, v)] != 1)
+                    {
+                      std::array<unsigned int, dim> dofs;
+                      for (unsigned int d = 0; d < dim; ++d)
+                        dofs[d] = local(d, v);
+                      prescribed[cell->vertex_index(v)] = {dofs, cell->vertex(v)};
+                    }
+                  else
+                    prescribed.erase(cell->vertex_index(v));
                   for (unsigned int d = 0; d < dim; ++d)
-                    node_class[local(d, v)] = 1;
+                    node_class[local(d, v)] = is_prescribed && node_class[local(d, v)] != 1 ? 3 : 1;
                 }
+            }
         }
-    // the band: within band_width of a Lagrangian node (reference positions)
+    for (const auto &[index, node] : prescribed)
+      if (!hanging_node_constraints.is_constrained(part.local_to_global(node.first[0])))
+        {
+          prescribed_node_dofs.push_back(node.first);
+          prescribed_references.push_back(node.second);
+        }
+    // the band: within band_width of a Lagrangian or prescribed node
+    // (reference positions)
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned() || cell->is_ghost())
         {
           cell->get_dof_indices(dof_indices);
           for (unsigned int v = 0; v < n_vertices; ++v)
             {
-              if (node_class[local(0, v)] == 1)
+              if (node_class[local(0, v)] == 1 || node_class[local(0, v)] == 3)
                 continue;
               double distance = std::numeric_limits<double>::infinity();
-              for (const auto &[index, p] : lagrangian_vertices)
+              for (const auto &[index, p] : anchored_vertices)
                 distance = std::min(distance, cell->vertex(v).distance(p));
               if (distance < band_width)
                 for (unsigned int d = 0; d < dim; ++d)
@@ -340,9 +386,7 @@ namespace shism
   LagrangianBody<dim>::eulerian_positions(const double t, VectorType &target) const
   {
     target = reference_position;
-    tracking_displacement->set_time(t);
-    Vector<double> offset(dim);
-    tracking_displacement->vector_value(Point<dim>(), offset);
+    const Tensor<1, dim> offset = tracking_offset(t);
     for (unsigned int c = 0; c < state.size(); ++c)
       for (unsigned int k = 0; k < n_vertices; ++k)
         for (unsigned int d = 0; d < dim; ++d)
@@ -350,6 +394,56 @@ namespace shism
             const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
             target.local_element(dof) = reference_position.local_element(dof) + offset[d];
           }
+  }
+
+  template <int dim>
+  Tensor<1, dim>
+  LagrangianBody<dim>::tracking_offset(const double t) const
+  {
+    Tensor<1, dim> offset;
+    if (tracked)
+      {
+        offset = tracked->centre_of_mass() - tracked_origin;
+        // in axisymmetry the axis (r = 0) stays where it is
+        if (geometry == Geometry::axisymmetric)
+          offset[0] = 0.;
+      }
+    else if (eulerian)
+      {
+        tracking_displacement->set_time(t);
+        for (unsigned int d = 0; d < dim; ++d)
+          offset[d] = tracking_displacement->value(Point<dim>(), d);
+      }
+    return offset;
+  }
+
+  template <int dim>
+  void
+  LagrangianBody<dim>::track(const LagrangianBody<dim> &body)
+  {
+    tracked        = &body;
+    tracked_origin = body.centre_of_mass();
+  }
+
+  template <int dim>
+  Point<dim>
+  LagrangianBody<dim>::centre_of_mass() const
+  {
+    // sum_k m_k x_k / sum_k m_k per component over the owned dofs
+    std::array<double, 2 * dim> sums{};
+    for (unsigned int i = 0; i < inverse_mass.size(); ++i)
+      {
+        const unsigned int d = dof_component[i];
+        sums[d] += mass.local_element(i) * position.local_element(i);
+        sums[dim + d] += mass.local_element(i);
+      }
+    Utilities::MPI::sum(ArrayView<const double>(sums.data(), sums.size()),
+                        communicator,
+                        ArrayView<double>(sums.data(), sums.size()));
+    Point<dim> centre;
+    for (unsigned int d = 0; d < dim; ++d)
+      centre[d] = sums[d] / sums[dim + d];
+    return centre;
   }
 
   template class LagrangianBody<2>;

@@ -26,6 +26,8 @@
 #include <shism/material/material_model.h>
 #include <shism/mesh/mesh_builder.h>
 
+#include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <set>
@@ -83,6 +85,12 @@ namespace shism
     /// finite; the caller then restores the last good state of every body.
     void
     end_step(double t, double dt, dealii::TimerOutput &timer);
+
+    /// Eulerian and ALE bodies, after every body's end_step() (the tracked
+    /// body has then moved too): every `Remap interval` steps, move the mesh
+    /// to its new positions and remap the state onto it.
+    void
+    remap(double t, dealii::TimerOutput &timer);
 
     /// Back to the state saved by the last begin_step().
     void
@@ -193,6 +201,56 @@ namespace shism
     std::string
     material_summary() const;
 
+    /// The mesh is remapped (Mesh motion eulerian or ale).
+    bool
+    remapped() const
+    {
+      return eulerian;
+    }
+
+    /// Tracking = centre of mass: the name of the body followed; empty for
+    /// prescribed tracking.
+    const std::string &
+    tracked_body_name() const
+    {
+      return tracked_body;
+    }
+
+    /// Follow the centre of mass of `body` (which may be this one) from its
+    /// position now (call after set-up, before the first step).
+    void
+    track(const LagrangianBody<dim> &body);
+
+    /// Centre of the nodal masses, m (global over MPI ranks).
+    dealii::Point<dim>
+    centre_of_mass() const;
+
+    /// Displacement of the Eulerian mesh from its reference position at t.
+    dealii::Tensor<1, dim>
+    tracking_offset(double t) const;
+
+    /// The reference positions of the prescribed nodes (the vertices of the
+    /// 'Prescribed boundary ids' that do not hang), in the order in which
+    /// a prescribed node motion fills their positions; valid after set-up.
+    const std::vector<dealii::Point<dim>> &
+    prescribed_node_references() const
+    {
+      return prescribed_references;
+    }
+
+    /// Where the prescribed nodes go at time t: fills one position per
+    /// prescribed_node_references() entry.
+    using PrescribedNodeMotion =
+      std::function<void(double t, std::vector<dealii::Point<dim>> &positions)>;
+
+    /// Replace the 'Prescribed displacement' of the parameters by a module's
+    /// motion (the SHISM contact surface: the partners on the penetrator).
+    void
+    set_prescribed_node_motion(PrescribedNodeMotion motion)
+    {
+      prescribed_motion = std::move(motion);
+    }
+
     /// Lines for the list of active modules.
     std::vector<std::string>
     module_descriptions() const;
@@ -301,9 +359,16 @@ namespace shism
     bool   eulerian = false; ///< the mesh is remapped (eulerian or ale)
     bool   smoothed_band = false; ///< ale: Lagrangian nodes, a smoothed band
     std::vector<unsigned int> lagrangian_ids;
+    std::vector<unsigned int> prescribed_ids;
+    std::unique_ptr<dealii::FunctionParser<dim>> prescribed_displacement;
+    /// the prescribed nodes: reference positions and local dofs
+    std::vector<dealii::Point<dim>>                 prescribed_references;
+    std::vector<std::array<unsigned int, dim>>      prescribed_node_dofs;
+    PrescribedNodeMotion                            prescribed_motion;
     double                    band_width       = 0.;
     unsigned int              smoothing_sweeps = 2;
-    /// per locally relevant dof: 0 Eulerian, 1 Lagrangian, 2 band
+    /// per locally relevant dof: 0 Eulerian, 1 Lagrangian, 2 band,
+    /// 3 prescribed
     std::vector<unsigned char>          node_class;
     std::unique_ptr<MeshSmoother<dim>> smoother;
     unsigned int remap_interval = 1;
@@ -316,6 +381,11 @@ namespace shism
     /// the largest nodal mass at t = 0 (the scale of "light" nodes)
     double              full_node_mass = 0.;
     std::unique_ptr<dealii::FunctionParser<dim>> tracking_displacement;
+    /// Tracking = centre of mass: the body followed and its centre of mass
+    /// when tracking began
+    std::string                tracked_body;
+    const LagrangianBody<dim> *tracked   = nullptr;
+    dealii::Point<dim>         tracked_origin;
     /// index of the history variable "failed" (fractured material opens
     /// void), or n_history if the material has none
     unsigned int failed_history = 0;
