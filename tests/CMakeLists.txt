@@ -218,6 +218,14 @@ add_test(NAME ale_block_at_rest_tracked
   tracking ${CMAKE_SOURCE_DIR}/prm/ale/block-at-rest-tracked.prm --body block
   --centroid 120 70 --velocity 0.4 0.2 --cell 1
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# the same block under an ALE mesh whose prescribed left face and Eulerian
+# far field move rigidly at (0.4, 0.2) c: the smoothed band must follow to
+# round-off (the last version of the smoother lagged by cells)
+add_test(NAME ale_block_at_rest_band
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  tracking ${CMAKE_SOURCE_DIR}/prm/ale/block-at-rest-band.prm --body block
+  --centroid 120 70 --velocity 0.4 0.2 --cell 1 --band-departure 1e-6
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the aluminium piston on an Eulerian mesh tracking the piston: the fronts
 # in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %
 shism_test(ale_piston_aluminium_eulerian_wave_positions

@@ -87,6 +87,11 @@ def tracking(args):
     checks = [("mesh offset", offset_error, 1e-12), ("mass", mass, 1e-12),
               ("centroid", shift, 0.1),
               ("velocity extrema", speed, 1e-12 * max(map(abs, args.velocity)))]
+    if args.band_departure is not None:
+        departure = summary_value(out, f"band of {args.body}: largest departure from the "
+                                       "Eulerian positions") / args.cell
+        print(f"the smoothed band departed at most {departure:.2e} cells from the rigid motion")
+        checks.append(("band departure", departure, args.band_departure))
     for name, value, bound in checks:
         if not value <= bound:
             fail(f"{name}: {value} > {bound}")
@@ -152,6 +157,8 @@ def main():
     k.add_argument("--velocity", type=float, nargs="+", required=True,
                    help="of the tracked body")
     k.add_argument("--cell", type=float, required=True, help="cell size")
+    k.add_argument("--band-departure", type=float,
+                   help="bound on the smoothed band's departure from the rigid motion, cells")
     h = sub.add_parser("chords")
     h.add_argument("scene")
     h.add_argument("--body", required=True)

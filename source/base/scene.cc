@@ -156,6 +156,10 @@ namespace shism
                       "position of a wave front running in +x, m.");
     prm.leave_subsection();
 
+    prm.enter_subsection("SHISM");
+    ShismCoupling<dim>::declare_parameters(prm);
+    prm.leave_subsection();
+
     for (const auto &name : body_names)
       {
         prm.enter_subsection(SceneFile::body_section(name));
@@ -242,6 +246,11 @@ namespace shism
               "Tracked body",
               "no body named '" + followed + "'",
               "one of the names in 'Bodies', or empty for the body itself");
+    prm.enter_subsection("SHISM");
+    shism = std::make_unique<ShismCoupling<dim>>(prm, ParameterContext{scene.file, "SHISM"},
+                                                 geometry);
+    prm.leave_subsection();
+    shism->attach(bodies);
     for (const auto &name : scene.contact_names)
       {
         prm.enter_subsection(SceneFile::contact_section(name));
@@ -351,6 +360,8 @@ namespace shism
       std::cout << "  " << line << '\n';
     for (const auto &contact : contacts)
       std::cout << "  " << contact->description() << '\n';
+    if (shism->active())
+      std::cout << "  " << shism->description() << '\n';
     std::cout << "  explicit central difference (velocity Verlet), CFL = " << cfl
               << '\n';
     if (error_field != "none")
@@ -392,6 +403,7 @@ namespace shism
           contact->setup(bodies);
           contact->open_history(output_directory);
         }
+      shism->setup(contacts, output_directory);
     }
     RunResult result;
     for (const auto &body : bodies)
@@ -474,6 +486,7 @@ namespace shism
             }
             t += dt;
             ++step;
+            shism->observe(t, step % history_interval == 0);
 
             if (step % history_interval == 0 || t >= end_time * (1. - 1e-12))
               {
@@ -594,6 +607,9 @@ namespace shism
             for (unsigned int d = 0; d < dim; ++d)
               post << ' ' << offset[d];
             post << " m\n";
+            if (const double departure = body->largest_band_departure(); departure >= 0.)
+              post << "band of " << body->name()
+                   << ": largest departure from the Eulerian positions = " << departure << " m\n";
           }
         if (!contacts.empty())
           {
@@ -604,6 +620,8 @@ namespace shism
             post << " m/s\n";
           }
       }
+    if (shism->active())
+      post << shism->summary(t) << '\n';
     for (const auto &contact : contacts)
       {
         post << contact->summary() << '\n';

@@ -417,6 +417,7 @@ namespace shism
     std::map<std::pair<unsigned int, types::global_dof_index>, unsigned int> node_index;
     node_side.resize(n_nodes);
     inverse_mass.resize(n_nodes * dim);
+    massless.assign(n_nodes, 0);
     x.assign(n_nodes * dim, 0.);
     v.assign(n_nodes * dim, 0.);
     v_drift.assign(n_nodes * dim, 0.);
@@ -435,11 +436,11 @@ namespace shism
     gather_order.clear();
     for (unsigned int rank = 0; rank < n_ranks; ++rank)
       {
-        rank_offsets[rank] = gather_order.size() * 3 * dim;
+        rank_offsets[rank] = gather_order.size() * 4 * dim;
         for (unsigned int i = 0; i < n_nodes; ++i)
           if (node_records[i].owner == rank)
             gather_order.push_back(i);
-        rank_counts[rank] = gather_order.size() * 3 * dim - rank_offsets[rank];
+        rank_counts[rank] = gather_order.size() * 4 * dim - rank_offsets[rank];
       }
     owned_nodes.clear();
     owned_dofs.clear();
@@ -502,10 +503,13 @@ namespace shism
   ContactPair<dim>::gather_state()
   {
     std::vector<double> send;
-    send.reserve(owned_nodes.size() * 3 * dim);
+    send.reserve(owned_nodes.size() * 4 * dim);
     for (unsigned int k = 0; k < owned_nodes.size(); ++k)
       {
         const auto &body = *bodies[node_side[owned_nodes[k]]];
+        // the masses of a remapped body change every step
+        for (unsigned int d = 0; d < dim; ++d)
+          send.push_back(body.contact_inverse_mass(owned_dofs[k][d]));
         for (unsigned int d = 0; d < dim; ++d)
           send.push_back(body.current_position().local_element(owned_dofs[k][d]));
         for (unsigned int d = 0; d < dim; ++d)
@@ -514,7 +518,7 @@ namespace shism
           send.push_back(
             body.previous_drift_velocity().local_element(owned_dofs[k][d]));
       }
-    std::vector<double> received(gather_order.size() * 3 * dim);
+    std::vector<double> received(gather_order.size() * 4 * dim);
     const int ierr = MPI_Allgatherv(send.data(),
                                     send.size(),
                                     MPI_DOUBLE,
@@ -527,11 +531,16 @@ namespace shism
     for (unsigned int slot = 0; slot < gather_order.size(); ++slot)
       {
         const unsigned int i = gather_order[slot];
+        const double *r = &received[slot * 4 * dim];
+        massless[i]     = 1;
         for (unsigned int d = 0; d < dim; ++d)
           {
-            x[i * dim + d]      = received[slot * 3 * dim + d];
-            v[i * dim + d]      = received[slot * 3 * dim + dim + d];
-            v_drift[i * dim + d] = received[slot * 3 * dim + 2 * dim + d];
+            // a node in void (no mass, no velocity condition) is sent as -1
+            inverse_mass[i * dim + d] = std::max(r[d], 0.);
+            massless[i]               = massless[i] && r[d] < 0.;
+            x[i * dim + d]            = r[dim + d];
+            v[i * dim + d]            = r[2 * dim + d];
+            v_drift[i * dim + d]      = r[3 * dim + d];
           }
       }
   }
@@ -716,6 +725,11 @@ namespace shism
     std::vector<unsigned int> candidates;
     for (unsigned int p = 0; p < slave.points.size(); ++p)
       {
+        // a point in void carries no material: nothing to keep out
+        if (std::all_of(slave.points[p].begin(), slave.points[p].end(), [&](const auto &nw) {
+              return massless[nw.first];
+            }))
+          continue;
         const Point<dim> xp = point_position(slave.points[p]);
         const double     hp = point_size[side][p];
         ContactConstraint<dim> c;

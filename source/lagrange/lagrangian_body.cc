@@ -101,7 +101,7 @@ namespace shism
                       "'Lagrangian boundary ids' stay where the Lagrangian "
                       "step put them, the nodes within 'Band width' of them "
                       "(in the reference configuration) are placed by "
-                      "equipotential smoothing, the rest are Eulerian. One MPI "
+                      "a harmonic map of the reference mesh, the rest are Eulerian. One MPI "
                       "rank so far.");
     prm.declare_entry("Lagrangian boundary ids",
                       "",
@@ -128,11 +128,6 @@ namespace shism
                       Patterns::Double(0.),
                       "ale: reference distance from the Lagrangian nodes "
                       "within which nodes are smoothed, m.");
-    prm.declare_entry("Smoothing sweeps",
-                      "2",
-                      Patterns::Integer(1, 100),
-                      "ale: fixed-point sweeps of the equipotential smoothing "
-                      "per remap (frozen metric, CG + AMG each).");
     prm.declare_entry("Remap interval",
                       "1",
                       Patterns::Integer(1),
@@ -250,7 +245,6 @@ namespace shism
                                    "Prescribed boundary ids",
                                    {context.file, context.section + "/ALE"});
     band_width       = prm.get_double("Band width");
-    smoothing_sweeps = prm.get_integer("Smoothing sweeps");
     remap_interval = prm.get_integer("Remap interval");
     const std::string reconstruction = prm.get("Reconstruction");
     remap_reconstruction =
@@ -350,7 +344,7 @@ namespace shism
   void
   LagrangianBody<dim>::setup(const unsigned int extra_global_refinement)
   {
-    mesh_builder.build(triangulation, extra_global_refinement);
+    mesh_builder.build(triangulation, extra_global_refinement, coarse_mesh);
     {
       // the boundary ids of the whole mesh, not only of this rank's part
       const auto ids = Utilities::MPI::compute_set_union(

@@ -396,8 +396,8 @@ namespace shism
                 a << " (" << prescribed_references.size() << " nodes, "
                   << (prescribed_motion ? "placed by the scene" : "Prescribed displacement") << ")";
               }
-            a << ", a band of " << band_width << " m placed by equipotential smoothing ("
-              << smoothing_sweeps << " sweep(s), CG + AMG), Eulerian beyond";
+            a << ", a band of " << band_width
+              << " m placed by a harmonic map of the reference mesh (CG + AMG), Eulerian beyond";
           }
         else
           a << "Eulerian mesh";

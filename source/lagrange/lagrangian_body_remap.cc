@@ -44,7 +44,15 @@ namespace shism
                 target.local_element(prescribed_node_dofs[i][d]) = placed[i][d];
           }
         target.update_ghost_values();
-        smoother->smooth(target, smoothing_sweeps, 1e-8);
+        smoother->smooth(target, 1e-8);
+        // how far the band is from where a rigid translation would put it
+        const Tensor<1, dim> offset = tracking_offset(t);
+        for (unsigned int l = 0; l < n_owned; ++l)
+          if (node_class[l] == 2)
+            band_departure =
+              std::max(band_departure,
+                       std::abs(target.local_element(l) - reference_position.local_element(l) -
+                                offset[dof_component[l]]));
       }
     cell_remap->set_motion(position.begin(), target.begin());
     const auto &old_cells = cell_remap->old_cells();
@@ -349,7 +357,17 @@ namespace shism
           prescribed_references.push_back(node.second);
         }
     // the band: within band_width of a Lagrangian or prescribed node
-    // (reference positions)
+    // (reference positions). Its nodes on the rest of the mesh boundary stay
+    // Eulerian (a free boundary node would let the smoothing pull the
+    // mesh boundary in); the components of a symmetry plane's nodes that
+    // it leaves free slide along it.
+    std::set<unsigned int> boundary_vertices;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        for (const unsigned int f : cell->face_indices())
+          if (cell->face(f)->at_boundary())
+            for (unsigned int k = 0; k < GeometryInfo<dim>::vertices_per_face; ++k)
+              boundary_vertices.insert(cell->face(f)->vertex_index(k));
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned() || cell->is_ghost())
         {
@@ -358,6 +376,15 @@ namespace shism
             {
               if (node_class[local(0, v)] == 1 || node_class[local(0, v)] == 3)
                 continue;
+              if (boundary_vertices.count(cell->vertex_index(v)))
+                {
+                  bool on_symmetry_plane = false;
+                  for (unsigned int d = 0; d < dim; ++d)
+                    on_symmetry_plane = on_symmetry_plane || (local(d, v) < velocity_is_set.size() &&
+                                                              velocity_is_set[local(d, v)]);
+                  if (!on_symmetry_plane)
+                    continue;
+                }
               double distance = std::numeric_limits<double>::infinity();
               for (const auto &[index, p] : anchored_vertices)
                 distance = std::min(distance, cell->vertex(v).distance(p));

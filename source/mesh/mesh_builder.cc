@@ -16,7 +16,8 @@ namespace shism
     const char *generator_names =
       "hyper_rectangle|subdivided_hyper_rectangle|hyper_cube|"
       "subdivided_hyper_cube|hyper_shell|cylinder|subdivided_cylinder|"
-      "cylinder_shell|hyper_ball|quarter_hyper_ball|half_hyper_ball|gmsh file";
+      "cylinder_shell|hyper_ball|quarter_hyper_ball|half_hyper_ball|gmsh file|"
+      "shism penetrator|shism target";
   }
 
   void
@@ -25,8 +26,10 @@ namespace shism
     prm.declare_entry("Generator",
                       "subdivided_hyper_rectangle",
                       dealii::Patterns::Selection(generator_names),
-                      "A deal.II GridGenerator function by name, or 'gmsh file' "
-                      "to read 'Mesh file'. Lengths in m.");
+                      "A deal.II GridGenerator function by name, 'gmsh file' "
+                      "to read 'Mesh file', or the penetrator's or the target's "
+                      "mesh of the scene's SHISM/Geometry (the body must then be "
+                      "the SHISM section's Penetrator or Target). Lengths in m.");
     prm.declare_entry(
       "Arguments",
       "1,1 : 0,0 : 1,1 : true",
@@ -91,11 +94,22 @@ namespace shism
   template <int dim>
   void
   MeshBuilder::build(dealii::parallel::distributed::Triangulation<dim> &tria,
-                     const unsigned int extra_global_refinement) const
+                     const unsigned int extra_global_refinement,
+                     const std::function<void(dealii::Triangulation<dim> &)> &coarse_mesh) const
   {
+    const bool from_scene = generator.rfind("shism ", 0) == 0;
+    if (from_scene && !coarse_mesh)
+      throw InputError::for_entry(context.file,
+                                  context.section,
+                                  "Generator",
+                                  "'" + generator + "' needs a SHISM section that names this body "
+                                    "as its " + generator.substr(6),
+                                  "a GridGenerator name or gmsh file, or a SHISM scene");
     try
       {
-        if (generator == "gmsh file")
+        if (from_scene)
+          coarse_mesh(tria);
+        else if (generator == "gmsh file")
           {
             dealii::GridIn<dim> grid_in;
             grid_in.attach_triangulation(tria);
@@ -187,8 +201,10 @@ namespace shism
 
   template void
   MeshBuilder::build(dealii::parallel::distributed::Triangulation<2> &,
-                     unsigned int) const;
+                     unsigned int,
+                     const std::function<void(dealii::Triangulation<2> &)> &) const;
   template void
   MeshBuilder::build(dealii::parallel::distributed::Triangulation<3> &,
-                     unsigned int) const;
+                     unsigned int,
+                     const std::function<void(dealii::Triangulation<3> &)> &) const;
 } // namespace shism

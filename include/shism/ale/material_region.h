@@ -36,6 +36,15 @@ namespace shism
     void
     parse_parameters(dealii::ParameterHandler &prm, const ParameterContext &context);
 
+    /// Material in the box [lower, upper] (set by a scene module).
+    void
+    set_box(const dealii::Point<dim> &lower_corner, const dealii::Point<dim> &upper_corner)
+    {
+      shape = Shape::box;
+      lower = lower_corner;
+      upper = upper_corner;
+    }
+
     /// No shape: the material fills the mesh and the body has no void.
     bool
     fills_everything() const

@@ -3,6 +3,7 @@
 #include <deal.II/dofs/dof_handler.h>
 
 #include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -14,27 +15,28 @@
 namespace shism
 {
   /**
-   * Equipotential (Winslow) smoothing of the nodes of a transition band,
-   * with the reference mesh as the logical space: the band's nodes are
-   * placed so that the reference coordinates X are harmonic functions of
-   * the physical ones, g^{ij} d^2 x / dX_i dX_j = 0 with the contravariant
-   * metric g = J^{-1} J^{-T}, J = dx/dX (Winslow, J. Comput. Phys. 1, 1967;
-   * Knupp & Steinberg, "Fundamentals of Grid Generation", 1993, ch. 8).
-   * Every node outside the band is Dirichlet data (Lagrangian, prescribed
-   * or Eulerian positions).
+   * Smoothing of the nodes of a transition band by a harmonic map of the
+   * reference mesh: each physical coordinate x_d of a band node solves
+   * Laplace's equation in the reference (logical) coordinates X,
+   * div_X grad_X x_d = 0, discretized with Q1 elements on the reference
+   * mesh, with every node outside the band as Dirichlet data (Lagrangian,
+   * prescribed or Eulerian positions) and hanging nodes following their
+   * masters. This is the equipotential idea with the roles of the two
+   * coordinate sets as in Laplacian mesh motion: the map reproduces every
+   * affine motion of the band's edges (a translation, a rotation, a
+   * uniform stretch) exactly, which is what a band between a penetrator
+   * and a far field tracking it needs.
    *
-   * Fixed point with frozen coefficients: the metric of each cell is taken
-   * at its centre from the current iterate, the equation is discretized in
-   * divergence form with Q1 elements on the reference mesh (2^dim Gauss
-   * points; the geometry of the reference cells is cached at set-up) and
-   * solved by CG with Trilinos ML AMG, warm-started from the previous
-   * iterate. Why a fixed point and not KINSOL: each frozen system is a
-   * symmetric positive definite Laplacian-like problem that AMG solves in a
-   * few iterations, the Newton Jacobian of the full Winslow operator is not
-   * symmetric and would need GMRES, and two or three fixed-point sweeps
-   * already move the band to within a small fraction of a cell of the
-   * converged positions, which is all a remap needs (the warm start from
-   * the previous step does the rest).
+   * Why not Winslow's form (X harmonic in x): its divergence-form
+   * discretization with frozen coefficients det(J)^2 J^{-1} J^{-T} (the
+   * previous version of this class) has fixed points other than Winslow's
+   * solution, and a band whose edges translate lagged behind them by a
+   * growing distance (doc/ale.md). The non-divergence form needs a
+   * logically rectangular stencil, which a multi-block mesh with hanging
+   * nodes does not have. The harmonic map is linear: its matrix and its
+   * Trilinos ML AMG preconditioner are built once at set-up, and each
+   * remap is one CG solve for the correction from where the Lagrangian
+   * step left the band (warm start), to `tolerance` of its initial residual.
    */
   template <int dim>
   class MeshSmoother
@@ -52,26 +54,23 @@ namespace shism
 
     /// On entry `x` holds the Dirichlet positions of the fixed dofs and a
     /// first guess for the free ones; on exit the smoothed positions.
-    /// Returns the largest change of a free node in the last sweep.
+    /// Returns the largest correction of a free dof.
     double
-    smooth(VectorType &x, unsigned int sweeps, double tolerance);
+    smooth(VectorType &x, double tolerance);
 
   private:
     const dealii::DoFHandler<dim> &          dof_handler;
     const dealii::AffineConstraints<double> &hanging;
     std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
     std::vector<char>                        free_dof;
-    /// owned dofs in no cell with an unknown (identity rows)
-    std::vector<dealii::types::global_dof_index> untouched;
-    /// per locally owned cell with an unknown: its dofs, and at each Gauss point the
-    /// reference gradients of the shape functions and the weight
+    /// no correction on the dofs that are not free, hanging dofs from
+    /// their masters
+    dealii::AffineConstraints<double> constraints;
+    /// per locally owned cell with an unknown: its dofs and its reference
+    /// Laplacian (each component)
     std::vector<std::vector<dealii::types::global_dof_index>> cell_dofs;
-    std::vector<std::vector<dealii::Tensor<1, dim>>>          gradients; // [cell][q * n + k]
-    std::vector<std::vector<double>>                          weights;   // [cell][q]
-    dealii::TrilinosWrappers::SparseMatrix                    matrix;
-    std::vector<std::vector<bool>>                            constant_modes;
-    dealii::TrilinosWrappers::PreconditionAMG                 amg;
-    unsigned int                                              solves_since_rebuild = 0;
-    static constexpr unsigned int                             rebuild_interval     = 50;
+    std::vector<dealii::FullMatrix<double>>                    cell_matrices;
+    dealii::TrilinosWrappers::SparseMatrix                     matrix;
+    dealii::TrilinosWrappers::PreconditionAMG                  amg;
   };
 } // namespace shism

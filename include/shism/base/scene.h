@@ -5,6 +5,7 @@
 
 #include <shism/base/scene_file.h>
 #include <shism/contact/contact_pair.h>
+#include <shism/coupling/shism_coupling.h>
 #include <shism/lagrange/lagrangian_body.h>
 
 #include <memory>
@@ -65,6 +66,7 @@ namespace shism
     const bool                                      verbose;
     std::vector<std::unique_ptr<LagrangianBody<dim>>> bodies;
     std::vector<std::unique_ptr<ContactPair<dim>>>    contacts;
+    std::unique_ptr<ShismCoupling<dim>>               shism;
 
     double       end_time, cfl, min_dt, max_dt;
     unsigned int max_steps;

@@ -66,6 +66,20 @@ namespace shism
       return last.penetration_ratio;
     }
 
+    /// The contact force on the slave body at the last step, N.
+    dealii::Tensor<1, dim>
+    last_force() const
+    {
+      return last.force;
+    }
+
+    /// The bodies of the pair: slave, master ("" = rigid wall).
+    const std::string &
+    body_name(const unsigned int side) const
+    {
+      return body_names[side];
+    }
+
     /// Lines for the summary.
     std::string
     summary() const;
@@ -146,6 +160,7 @@ namespace shism
     // the gathered contact nodes (both sides), replicated on every rank
     std::vector<unsigned char> node_side;
     std::vector<double>        inverse_mass, x, v, v_drift; // [node * dim + d]
+    std::vector<char>          massless; ///< [node]: in void (a remapped body)
     std::vector<int>           rank_counts, rank_offsets; // of x,v values
     std::vector<unsigned int>  gather_order; // received slot -> node
     std::vector<unsigned int>  owned_nodes;   // this rank's nodes, in order

@@ -116,6 +116,17 @@ namespace shism
       return velocity;
     }
 
+    /// The inverse lumped mass of an owned dof for contact: 0 where a
+    /// boundary condition sets the velocity, -1 for a node without mass
+    /// (in void).
+    double
+    contact_inverse_mass(const unsigned int local_dof) const
+    {
+      if (velocity_is_set[local_dof])
+        return 0.;
+      return inverse_mass[local_dof] > 0. ? inverse_mass[local_dof] : -1.;
+    }
+
     /// The velocity of the previous step's drift, v^{n-1/2}.
     const VectorType &
     previous_drift_velocity() const
@@ -208,6 +219,15 @@ namespace shism
       return eulerian;
     }
 
+    /// Mesh motion = ale: the largest distance of a smoothed band node from
+    /// its Eulerian position (reference + tracking offset) over the run, m;
+    /// negative without a band.
+    double
+    largest_band_departure() const
+    {
+      return smoothed_band ? dealii::Utilities::MPI::max(band_departure, communicator) : -1.;
+    }
+
     /// Tracking = centre of mass: the name of the body followed; empty for
     /// prescribed tracking.
     const std::string &
@@ -249,6 +269,36 @@ namespace shism
     set_prescribed_node_motion(PrescribedNodeMotion motion)
     {
       prescribed_motion = std::move(motion);
+    }
+
+    /// The coarse mesh of the generators 'shism penetrator' / 'shism
+    /// target' (call before set-up).
+    void
+    set_coarse_mesh(std::function<void(dealii::Triangulation<dim> &)> builder)
+    {
+      coarse_mesh = std::move(builder);
+    }
+
+    /// The material fills the box [lower, upper], void the rest (a SHISM
+    /// target's plate; call before set-up).
+    void
+    set_material_box(const dealii::Point<dim> &lower, const dealii::Point<dim> &upper)
+    {
+      material_region.set_box(lower, upper);
+      has_void = true;
+    }
+
+    /// The material region was set in the parameters.
+    bool
+    has_material_region() const
+    {
+      return !material_region.fills_everything();
+    }
+
+    const std::vector<unsigned int> &
+    prescribed_boundary_ids() const
+    {
+      return prescribed_ids;
     }
 
     /// Lines for the list of active modules.
@@ -352,6 +402,7 @@ namespace shism
     BoundaryConditions<dim> boundary_conditions;
     std::unique_ptr<MaterialModel>             material;
     std::unique_ptr<dealii::FunctionParser<dim>> initial_velocity;
+    std::function<void(dealii::Triangulation<dim> &)> coarse_mesh;
     double linear_viscosity;
     double quadratic_viscosity;
     double hourglass_coefficient;
@@ -366,11 +417,13 @@ namespace shism
     std::vector<std::array<unsigned int, dim>>      prescribed_node_dofs;
     PrescribedNodeMotion                            prescribed_motion;
     double                    band_width       = 0.;
-    unsigned int              smoothing_sweeps = 2;
     /// per locally relevant dof: 0 Eulerian, 1 Lagrangian, 2 band,
     /// 3 prescribed
     std::vector<unsigned char>          node_class;
     std::unique_ptr<MeshSmoother<dim>> smoother;
+    /// the largest distance of a band dof from its Eulerian position over
+    /// the run, m (local; material_summary() reduces)
+    double band_departure = 0.;
     unsigned int remap_interval = 1;
     typename CellRemap<dim>::Reconstruction remap_reconstruction =
       CellRemap<dim>::Reconstruction::limited_linear;

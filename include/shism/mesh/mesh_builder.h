@@ -6,6 +6,7 @@
 
 #include <shism/material/material_model.h>
 
+#include <functional>
 #include <string>
 
 namespace shism
@@ -25,11 +26,14 @@ namespace shism
     parse_parameters(dealii::ParameterHandler &prm, const ParameterContext &context);
 
     /// Build into `tria`; `extra_global_refinement` is added to the
-    /// parameter's global refinement (refinement studies).
+    /// parameter's global refinement (refinement studies). `coarse_mesh`
+    /// builds the coarse mesh of the generators 'shism penetrator' and
+    /// 'shism target' (given by the scene's SHISM module).
     template <int dim>
     void
     build(dealii::parallel::distributed::Triangulation<dim> &tria,
-          unsigned int extra_global_refinement) const;
+          unsigned int extra_global_refinement,
+          const std::function<void(dealii::Triangulation<dim> &)> &coarse_mesh = {}) const;
 
     std::string
     description() const;

@@ -1,0 +1,94 @@
+#pragma once
+
+#include <deal.II/base/parameter_handler.h>
+
+#include <shism/base/geometry.h>
+#include <shism/contact/contact_pair.h>
+#include <shism/coupling/perforation_geometry.h>
+#include <shism/lagrange/lagrangian_body.h>
+
+#include <array>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace shism
+{
+  /**
+   * The SHISM coupling of a Lagrangian penetrator and an ALE target (the
+   * seed's method, doc/shism.md): it builds both meshes from the scene's
+   * `SHISM/Geometry` (the target's hole is the penetrator's shape, node for
+   * node), fills the target's plate, and gives every node of the target's
+   * contact surface its partner: the penetrator node at the same reference
+   * position. At each remap the target's contact-surface nodes (its
+   * `Prescribed boundary ids`) go to their partners' current positions.
+   * The contact pair of the scene keeps the target's material out of the
+   * penetrator in between; the target's Eulerian far field tracks the
+   * penetrator's centre of mass (`ALE/Tracking`).
+   *
+   * It also watches the penetrator: a history `penetrator.csv` (tip
+   * position, axial velocity of the centre of mass, axial contact force)
+   * and the residual velocity of the summary.
+   */
+  template <int dim>
+  class ShismCoupling
+  {
+  public:
+    /// Entries of the subsection "SHISM".
+    static void
+    declare_parameters(dealii::ParameterHandler &prm);
+
+    /// Read the subsection "SHISM" (current); inactive if it names no
+    /// penetrator.
+    ShismCoupling(dealii::ParameterHandler &prm, const ParameterContext &context, Geometry geometry);
+
+    bool
+    active() const
+    {
+      return !penetrator_name.empty();
+    }
+
+    /// Before set-up: find and check the bodies, hand them their coarse
+    /// meshes and the target its plate.
+    void
+    attach(const std::vector<std::unique_ptr<LagrangianBody<dim>>> &bodies);
+
+    /// After set-up: the partners of the target's contact-surface nodes,
+    /// the tip node, `penetrator.csv` in `directory`.
+    void
+    setup(const std::vector<std::unique_ptr<ContactPair<dim>>> &contacts,
+          const std::string &                                   directory);
+
+    /// After each step at time t (cheap); a history row if `write`.
+    void
+    observe(double t, bool write);
+
+    /// Summary lines: the residual velocity and how it was decided.
+    std::string
+    summary(double t) const;
+
+    std::string
+    description() const;
+
+  private:
+    /// Axial velocity of the penetrator's centre of mass, m/s, positive
+    /// into the plate (-y).
+    double
+    axial_velocity() const;
+
+    const ParameterContext context;
+    std::string            penetrator_name, target_name;
+    double                 separation_time = 0.;
+    PerforationGeometry    geometry;
+
+    LagrangianBody<dim> *       penetrator = nullptr;
+    LagrangianBody<dim> *       target     = nullptr;
+    const ContactPair<dim> *    contact    = nullptr;
+    /// per prescribed node of the target: the penetrator's local dofs
+    std::vector<std::array<unsigned int, dim>> partner_dofs;
+    std::array<unsigned int, dim>              tip_dofs{};
+    double                                     last_contact_time = -1.;
+    std::ofstream                              history;
+  };
+} // namespace shism

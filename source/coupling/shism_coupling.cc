@@ -1,0 +1,238 @@
+#include <deal.II/base/mpi.h>
+
+#include <shism/base/input_error.h>
+#include <shism/coupling/shism_coupling.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace shism
+{
+  using namespace dealii;
+
+  template <int dim>
+  void
+  ShismCoupling<dim>::declare_parameters(ParameterHandler &prm)
+  {
+    prm.declare_entry("Penetrator",
+                      "",
+                      Patterns::Anything(),
+                      "The body of the Lagrangian penetrator (Mesh/Generator = shism "
+                      "penetrator); empty = no SHISM coupling.");
+    prm.declare_entry("Target",
+                      "",
+                      Patterns::Anything(),
+                      "The ALE body of the target and the void around it (Mesh/Generator "
+                      "= shism target, Mesh motion = ale, Prescribed boundary ids = 4, "
+                      "Tracking = centre of mass of the penetrator).");
+    prm.declare_entry("Separation time",
+                      "2e-6",
+                      Patterns::Double(0.),
+                      "The penetrator counts as through the plate once its tip is past "
+                      "the plate's back face and no contact force has acted for this "
+                      "long, s; its residual velocity is then the axial velocity of its "
+                      "centre of mass.");
+    prm.enter_subsection("Geometry");
+    PerforationGeometry::declare_parameters(prm);
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  ShismCoupling<dim>::ShismCoupling(ParameterHandler &      prm,
+                                    const ParameterContext &context_,
+                                    const Geometry          scene_geometry)
+    : context(context_)
+  {
+    penetrator_name = prm.get("Penetrator");
+    target_name     = prm.get("Target");
+    separation_time = prm.get_double("Separation time");
+    if (!active())
+      return;
+    auto fail = [&](const char *entry, const std::string &problem, const std::string &accepted) {
+      throw InputError::for_entry(context.file, context.section, entry, problem, accepted);
+    };
+    if (dim != 2 || scene_geometry != Geometry::axisymmetric)
+      fail("Penetrator",
+           "the SHISM geometry is axisymmetric so far",
+           "Geometry = axisymmetric, or no SHISM section");
+    if (target_name.empty() || target_name == penetrator_name)
+      fail("Target", "needs a target body other than the penetrator", "the name of the ALE body");
+    prm.enter_subsection("Geometry");
+    geometry.parse_parameters(prm, {context.file, context.section + "/Geometry"});
+    prm.leave_subsection();
+  }
+
+  template <int dim>
+  void
+  ShismCoupling<dim>::attach(const std::vector<std::unique_ptr<LagrangianBody<dim>>> &bodies)
+  {
+    if (!active())
+      return;
+    auto find = [&](const std::string &name, const char *entry) {
+      for (const auto &b : bodies)
+        if (b->name() == name)
+          return b.get();
+      throw InputError::for_entry(context.file,
+                                  context.section,
+                                  entry,
+                                  "no body named '" + name + "'",
+                                  "one of the names in 'Bodies'");
+    };
+    penetrator = find(penetrator_name, "Penetrator");
+    target     = find(target_name, "Target");
+    const std::string target_ale = "Body " + target_name + "/ALE";
+    auto fail = [&](const std::string &section, const char *entry, const std::string &problem,
+                    const std::string &accepted) {
+      throw InputError::for_entry(context.file, section, entry, problem, accepted);
+    };
+    const auto &ids = target->prescribed_boundary_ids();
+    if (std::find(ids.begin(), ids.end(), PerforationGeometry::contact_id) == ids.end())
+      fail(target_ale,
+           "Prescribed boundary ids",
+           "the target's contact surface (boundary id 4) must be prescribed to its partners",
+           "4 (with Mesh motion = ale)");
+    if (target->tracked_body_name() != penetrator_name)
+      fail(target_ale,
+           "Tracked body",
+           "the target's mesh must track the penetrator",
+           "Tracking = centre of mass, Tracked body = " + penetrator_name);
+    if (target->has_material_region())
+      fail(target_ale + "/Material region",
+           "Shape",
+           "the SHISM module places the plate from SHISM/Geometry",
+           "everywhere (the default: leave the material region unset)");
+    if constexpr (dim == 2)
+      {
+        const PerforationGeometry g = geometry;
+        penetrator->set_coarse_mesh([g](Triangulation<2> &t) { g.build_penetrator(t); });
+        target->set_coarse_mesh([g](Triangulation<2> &t) { g.build_target(t); });
+        target->set_material_box(geometry.plate_lower(), geometry.plate_upper());
+      }
+  }
+
+  template <int dim>
+  void
+  ShismCoupling<dim>::setup(const std::vector<std::unique_ptr<ContactPair<dim>>> &contacts,
+                            const std::string &                                   directory)
+  {
+    if (!active())
+      return;
+    for (const auto &c : contacts)
+      if ((c->body_name(0) == target_name && c->body_name(1) == penetrator_name) ||
+          (c->body_name(1) == target_name && c->body_name(0) == penetrator_name))
+        contact = c.get();
+    if (!contact)
+      throw InputError::for_entry(context.file,
+                                  context.section,
+                                  "Target",
+                                  "no contact pair joins '" + target_name + "' and '" +
+                                    penetrator_name + "'",
+                                  "a pair in 'Contacts' between the two (boundary id 4 of both)");
+
+    // partners: the penetrator's surface node at the same reference position
+    const auto   surface   = penetrator->extract_surface({PerforationGeometry::contact_id});
+    const double tolerance = 1e-9 * geometry.rod_length();
+    auto         partner   = [&](const Point<dim> &p) -> const auto * {
+      for (const auto &n : surface.nodes)
+        if (n.reference.distance(p) < tolerance)
+          return &n;
+      return static_cast<decltype(&surface.nodes[0])>(nullptr);
+    };
+    for (const auto &p : target->prescribed_node_references())
+      {
+        const auto *n = partner(p);
+        if (!n)
+          {
+            std::ostringstream where;
+            where << "(" << p[0] << ", " << p[1] << ")";
+            throw InputError::for_entry(
+              context.file,
+              context.section,
+              "Target",
+              "the hole of '" + target_name + "' does not match the penetrator: its node at " +
+                where.str() + " m has no partner on the surface of '" + penetrator_name + "'",
+              "the same refinement of both bodies along the contact surface (Mesh/Global "
+              "refinement, Local refinement)");
+          }
+        partner_dofs.push_back(n->local_dofs);
+      }
+    if (const auto *tip = partner(Point<dim>()))
+      tip_dofs = tip->local_dofs;
+    const auto &rod_position = penetrator->current_position();
+    target->set_prescribed_node_motion(
+      [this, &rod_position](double, std::vector<Point<dim>> &positions) {
+        for (unsigned int i = 0; i < positions.size(); ++i)
+          for (unsigned int d = 0; d < dim; ++d)
+            positions[i][d] = rod_position.local_element(partner_dofs[i][d]);
+      });
+
+    if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
+      {
+        history.open(directory + "/penetrator.csv");
+        history << "time,tip_y,axial_velocity,axial_contact_force\n" << std::setprecision(12);
+      }
+    observe(0., true);
+  }
+
+  template <int dim>
+  double
+  ShismCoupling<dim>::axial_velocity() const
+  {
+    const EnergyLedger l = penetrator->ledger();
+    return -l.momentum[dim - 1] / l.mass;
+  }
+
+  template <int dim>
+  void
+  ShismCoupling<dim>::observe(const double t, const bool write)
+  {
+    if (!active())
+      return;
+    const bool   slave = contact->body_name(0) == penetrator_name;
+    const double force = (slave ? 1. : -1.) * contact->last_force()[dim - 1];
+    if (contact->last_force().norm() > 0.)
+      last_contact_time = t;
+    if (!write)
+      return;
+    const double v = axial_velocity();
+    if (history.is_open())
+      history << t << ',' << penetrator->current_position().local_element(tip_dofs[dim - 1])
+              << ',' << v << ',' << force << '\n';
+  }
+
+  template <int dim>
+  std::string
+  ShismCoupling<dim>::summary(const double t) const
+  {
+    if (!active())
+      return "";
+    const double v     = axial_velocity();
+    const double tip_y = penetrator->current_position().local_element(tip_dofs[dim - 1]);
+    const bool   through = tip_y < geometry.plate_back();
+    const bool   free    = t - last_contact_time >= separation_time;
+    std::ostringstream s;
+    s << std::setprecision(6);
+    const char *verdict = v <= 0.              ? "stopped (not perforated)" :
+                          through && free      ? "perforated" :
+                          through              ? "undecided: past the back face, still in contact" :
+                                                 "undecided: not through the plate yet";
+    s << "penetrator " << penetrator_name << ": tip at y = " << tip_y << " m (plate back face "
+      << geometry.plate_back() << " m), axial velocity " << v << " m/s, last contact at t = "
+      << last_contact_time << " s: " << verdict << '\n';
+    s << "residual velocity: " << (through && free && v > 0. ? v : 0.) << " m/s";
+    return s.str();
+  }
+
+  template <int dim>
+  std::string
+  ShismCoupling<dim>::description() const
+  {
+    return "SHISM: penetrator " + penetrator_name + ", target " + target_name + "; " +
+           geometry.description();
+  }
+
+  template class ShismCoupling<2>;
+  template class ShismCoupling<3>;
+} // namespace shism
