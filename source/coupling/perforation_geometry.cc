@@ -97,6 +97,10 @@ namespace shism
     prm.declare_entry("Nose half-angle", "21", Patterns::Double(0., 90.),
                       "Half-angle of the conical nose, degrees (nose length = "
                       "shank radius / tan).");
+    prm.declare_entry("Tip radius", "0", Patterns::Double(0.),
+                      "Radius of the spherical cap that blunts the nose, m (its apex stays "
+                      "at the tip; the cone behind it keeps its half-angle); 0 = a sharp "
+                      "tip.");
     prm.declare_entry("Plate thickness", "12.7e-3", Patterns::Double(0.), "m.");
     prm.declare_entry("Plate radius", "0.04", Patterns::Double(0.),
                       "m; at most 'Domain radius'.");
@@ -123,6 +127,7 @@ namespace shism
     shank_radius    = 0.5 * prm.get_double("Shank diameter");
     length          = prm.get_double("Rod length");
     half_angle      = prm.get_double("Nose half-angle") * M_PI / 180.;
+    tip_radius      = prm.get_double("Tip radius");
     plate_thickness = prm.get_double("Plate thickness");
     plate_radius    = prm.get_double("Plate radius");
     standoff        = prm.get_double("Standoff");
@@ -182,6 +187,10 @@ namespace shism
           "must be below the shank radius " + str(shank_radius) + " m",
           "0 < cell size < shank radius");
 
+    check(tip_radius * (1. - std::sin(half_angle)) / std::sin(half_angle) < 0.5 * nose_length(),
+          "Tip radius",
+          "blunts more than half of the nose (" + str(nose_length()) + " m)",
+          "0 <= rho < nose length sin(phi) / (2 (1 - sin(phi)))");
     const double cone = shank_radius / std::sin(half_angle);
     n_nose            = subdivisions(cone, cell_size, 2);
     n_shank           = subdivisions(length - nose_length(), cell_size, 1);
@@ -197,6 +206,40 @@ namespace shism
     return shank_radius / std::tan(half_angle);
   }
 
+  double
+  PerforationGeometry::blunted_radius(const double y) const
+  {
+    const double rho = tip_radius, s = std::sin(half_angle);
+    const double d   = rho * (1. - s) / s;
+    const double y_t = rho * (1. - s); // where the sphere meets the cone
+    if (y <= 0.)
+      return 0.;
+    if (y <= y_t)
+      return std::sqrt(std::max(2. * rho * y - y * y, 0.));
+    // the cap's offset from the cone, d tan(phi), faired out linearly over
+    // half the nose length
+    const double fairing = 0.5 * nose_length();
+    return y * std::tan(half_angle) +
+           d * std::tan(half_angle) * std::max(0., 1. - (y - y_t) / fairing);
+  }
+
+  Point<2>
+  PerforationGeometry::blunt(const Point<2> &p) const
+  {
+    const double y = p[1], r = p[0];
+    if (tip_radius <= 0. || y <= 0. ||
+        y >= tip_radius * (1. - std::sin(half_angle)) + 0.5 * nose_length())
+      return p;
+    const double r_c   = y * std::tan(half_angle);
+    const double r_b   = blunted_radius(y);
+    const double blend = r_c + 0.5 * (band_radius - shank_radius);
+    if (r <= r_c)
+      return Point<2>(r * r_b / r_c, y);
+    if (r < blend)
+      return Point<2>(r_b + (r - r_c) * (blend - r_b) / (blend - r_c), y);
+    return p;
+  }
+
   void
   PerforationGeometry::build_penetrator(Triangulation<2> &tria) const
   {
@@ -205,6 +248,7 @@ namespace shism
     BlockMesh mesh(length);
     mesh.add({tip, shoulder, rear_axis, rear_corner}, n_nose, n_shank);
     mesh.create(tria);
+    GridTools::transform([this](const Point<2> &p) { return blunt(p); }, tria);
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto f : cell->face_indices())
         if (cell->face(f)->at_boundary())
@@ -218,7 +262,11 @@ namespace shism
   {
     const double   a = shank_radius, Ln = nose_length(), L = length;
     const double   Rb = band_radius, R = domain_radius, yb = domain_bottom, yt = domain_top;
-    const double   ya = -Rb * std::tan(0.5 * half_angle); // the tip's bisector
+    // the line from the tip to the band's edge bisects the tip's angle: of
+    // the cone for a sharp tip; between the axis and the cap's tangent
+    // plane (and the cone behind it) for a blunted one
+    const double   ya = -Rb * std::tan(tip_radius > 0. ? 0.25 * M_PI - 0.25 * half_angle :
+                                                         0.5 * half_angle);
     const Point<2> tip(0., 0.), shoulder(a, Ln), rear_corner(a, L), rear_axis(0., L);
     BlockMesh      mesh(yt - yb);
     // fitted to the rod
@@ -236,6 +284,7 @@ namespace shism
                n_outer,
                counts[k]);
     mesh.create(tria);
+    GridTools::transform([this](const Point<2> &p) { return blunt(p); }, tria);
     const double eps = 1e-9 * (yt - yb);
     for (const auto &cell : tria.active_cell_iterators())
       for (const auto f : cell->face_indices())
@@ -267,7 +316,10 @@ namespace shism
   {
     std::ostringstream s;
     s << "rod " << 2e3 * shank_radius << " mm x " << 1e3 * length << " mm, conical nose "
-      << half_angle * 180. / M_PI << " deg (" << 1e3 * nose_length() << " mm); plate "
+      << half_angle * 180. / M_PI << " deg (" << 1e3 * nose_length() << " mm)";
+    if (tip_radius > 0.)
+      s << " blunted by a sphere of " << 1e3 * tip_radius << " mm";
+    s << "; plate "
       << 1e3 * plate_thickness << " mm, radius " << 1e3 * plate_radius << " mm, standoff "
       << 1e3 * standoff << " mm; ALE domain r < " << 1e3 * domain_radius << " mm, "
       << 1e3 * domain_bottom << " < y < " << 1e3 * domain_top << " mm, band r < "

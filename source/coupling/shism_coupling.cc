@@ -218,7 +218,8 @@ namespace shism
                           through && free      ? "perforated" :
                           through              ? "undecided: past the back face, still in contact" :
                                                  "undecided: not through the plate yet";
-    s << "penetrator " << penetrator_name << ": tip at y = " << tip_y << " m (plate back face "
+    s << "penetrator " << penetrator_name << ": mass " << 1e3 * penetrator->ledger().mass
+      << " g, tip at y = " << tip_y << " m (plate back face "
       << geometry.plate_back() << " m), axial velocity " << v << " m/s, last contact at t = "
       << last_contact_time << " s: " << verdict << '\n';
     s << "residual velocity: " << (through && free && v > 0. ? v : 0.) << " m/s";

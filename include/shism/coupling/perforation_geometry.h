@@ -28,6 +28,10 @@ namespace shism
    *   The hole's edges have the penetrator's subdivisions, so the two
    *   contact surfaces coincide node for node.
    *
+   * With a `Tip radius` rho > 0 both meshes are then mapped alike so
+   * that the nose starts with a spherical cap of radius rho at the tip,
+   * faired into the cone over half the nose length (blunt()).
+   *
    * Boundary ids, both meshes: 0 the axis, 4 the contact surface (the
    * rod's nose, shank and rear face; the hole's boundary). Target also: 1
    * the outer radius, 2 the bottom, 3 the top.
@@ -77,7 +81,21 @@ namespace shism
   private:
     double nose_length() const;
 
-    double       shank_radius = 0., length = 0., half_angle = 0.;
+    /// The blunted nose (Tip radius rho > 0): a spherical cap of radius rho
+    /// with its apex at the tip, up to where it is tangent to the cone moved
+    /// forward by d = rho (1 - sin phi) / sin phi; behind it the offset from
+    /// the original cone is faired out linearly over half the nose length.
+    /// The profile r_b(y) of the blunted nose at height y above the tip.
+    double blunted_radius(double y) const;
+
+    /// Maps a vertex of either coarse mesh so that the sharp cone becomes
+    /// the blunted nose: inside the rod r scales by r_b / r_c, outside it
+    /// the gap to `blend` beyond the cone shrinks in proportion; identity
+    /// below the tip, above the shoulder and farther out. Applied to both
+    /// meshes alike, it keeps their contact surfaces identical.
+    dealii::Point<2> blunt(const dealii::Point<2> &p) const;
+
+    double       shank_radius = 0., length = 0., half_angle = 0., tip_radius = 0.;
     double       plate_thickness = 0., plate_radius = 0., standoff = 0.;
     double       domain_radius = 0., domain_bottom = 0., domain_top = 0.;
     double       band_radius = 0., cell_size = 0., outer_cell_size = 0.;
