@@ -31,9 +31,10 @@ namespace shism
                       "2e-6",
                       Patterns::Double(0.),
                       "The penetrator counts as through the plate once its tip is past "
-                      "the plate's back face and no contact force has acted for this "
-                      "long, s; its residual velocity is then the axial velocity of its "
-                      "centre of mass.");
+                      "the plate's back face and, for this long, either no contact force "
+                      "has acted or its axial velocity has changed by less than 0.1 % "
+                      "(debris may keep touching it), s; its residual velocity is then "
+                      "the axial velocity of its centre of mass.");
     prm.enter_subsection("Geometry");
     PerforationGeometry::declare_parameters(prm);
     prm.leave_subsection();
@@ -197,6 +198,7 @@ namespace shism
     if (!write)
       return;
     const double v = axial_velocity();
+    velocity_history.emplace_back(t, v);
     if (history.is_open())
       history << t << ',' << penetrator->current_position().local_element(tip_dofs[dim - 1])
               << ',' << v << ',' << force << '\n';
@@ -211,12 +213,19 @@ namespace shism
     const double v     = axial_velocity();
     const double tip_y = penetrator->current_position().local_element(tip_dofs[dim - 1]);
     const bool   through = tip_y < geometry.plate_back();
-    const bool   free    = t - last_contact_time >= separation_time;
+    // free: no contact force, or a speed that no longer changes (a rod
+    // rubbing on debris), over the last separation time
+    double v_before = v;
+    for (const auto &[time, speed] : velocity_history)
+      if (time <= t - separation_time)
+        v_before = speed;
+    const bool steady = t >= separation_time && std::abs(v - v_before) <= 1e-3 * std::abs(v);
+    const bool free   = t - last_contact_time >= separation_time || steady;
     std::ostringstream s;
     s << std::setprecision(6);
     const char *verdict = v <= 0.              ? "stopped (not perforated)" :
                           through && free      ? "perforated" :
-                          through              ? "undecided: past the back face, still in contact" :
+                          through              ? "undecided: past the back face, still slowed by contact" :
                                                  "undecided: not through the plate yet";
     s << "penetrator " << penetrator_name << ": mass " << 1e3 * penetrator->ledger().mass
       << " g, tip at y = " << tip_y << " m (plate back face "

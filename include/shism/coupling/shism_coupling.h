@@ -89,6 +89,8 @@ namespace shism
     std::vector<std::array<unsigned int, dim>> partner_dofs;
     std::array<unsigned int, dim>              tip_dofs{};
     double                                     last_contact_time = -1.;
+    /// (time, axial velocity) of the history rows
+    std::vector<std::pair<double, double>>     velocity_history;
     std::ofstream                              history;
   };
 } // namespace shism
