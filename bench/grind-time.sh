@@ -12,6 +12,8 @@ for scene in bench/prm/grind-bar-2d.prm bench/prm/grind-bar-3d.prm; do
 done
 # the ALE step: Lagrangian step + remap of an Eulerian body with void, 102400 cells
 build/shism bench/prm/grind-ale-2d.prm | grep -E "cells =|grind time|step - "
+# and with a prescribed face and a 40-cell smoothed band
+build/shism bench/prm/grind-ale-band-2d.prm | grep -E "cells =|grind time|step - "
 # the Taylor bar: elastic-only against J2 (+ linear or Mie-Gruneisen EOS)
 for scene in bench/prm/grind-taylor-elastic.prm bench/prm/grind-taylor-j2.prm bench/prm/grind-taylor-mg-j2.prm; do
   echo "== $scene"
