@@ -6,12 +6,13 @@
 
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
+#include <deal.II/lac/vector.h>
 #include <deal.II/lac/solver_cg.h>
 #include <deal.II/lac/solver_control.h>
 
 #include <shism/ale/mesh_smoother.h>
 
-#include <set>
 
 namespace shism
 {
@@ -56,38 +57,49 @@ namespace shism
                               fe_values.shape_grad_component(j, q, fe.system_to_component_index(j).first));
           cell_matrices.push_back(std::move(m));
         }
-    // the pattern of the (component-wise) Laplacian, with every dof that is
-    // not free constrained
-    const IndexSet relevant = DoFTools::extract_locally_relevant_dofs(dof_handler);
-    AffineConstraints<double> pattern_constraints(relevant);
-    pattern_constraints.merge(hanging, AffineConstraints<double>::left_object_wins, true);
-    DynamicSparsityPattern dsp(relevant);
-    DoFTools::make_sparsity_pattern(dof_handler, dsp, pattern_constraints, false);
-    matrix.reinit(dof_handler.locally_owned_dofs(),
-                  dof_handler.locally_owned_dofs(),
-                  dsp,
-                  dof_handler.get_communicator());
-    // every dof that is not free has no correction; hanging dofs follow
-    // their masters
-    constraints.reinit(relevant);
-    for (const auto g : relevant)
-      if (!free_dof[partitioner->global_to_local(g)] && !hanging.is_constrained(g))
-        constraints.add_line(g);
-    constraints.merge(hanging, AffineConstraints<double>::left_object_wins, true);
-    constraints.close();
-    for (unsigned int c = 0; c < cell_dofs.size(); ++c)
-      constraints.distribute_local_to_global(cell_matrices[c], cell_dofs[c], matrix);
-    matrix.compress(VectorOperation::add);
-    // rows of dofs in no assembled cell: identity
-    std::set<types::global_dof_index> touched;
+    // The band's unknowns alone enter the solve (the dofs outside it would
+    // only add identity rows that the AMG cycles over): their compact
+    // numbering, the reference Laplacian of the band's cells over every
+    // dof (hanging dofs condensed into their masters) for the residual,
+    // and its block of the unknowns for the solve.
+    AssertThrow(Utilities::MPI::n_mpi_processes(dof_handler.get_communicator()) == 1,
+                ExcMessage("the band smoothing runs on one MPI rank"));
+    const types::global_dof_index n_dofs = dof_handler.n_dofs();
+    unknown_index.assign(n_dofs, numbers::invalid_unsigned_int);
+    for (types::global_dof_index g = 0; g < n_dofs; ++g)
+      if (free_dof[partitioner->global_to_local(g)])
+        {
+          unknown_index[g] = unknowns.size();
+          unknowns.push_back(g);
+        }
+    DynamicSparsityPattern full_dsp(n_dofs);
     for (const auto &dofs : cell_dofs)
-      touched.insert(dofs.begin(), dofs.end());
-    for (const auto g : dof_handler.locally_owned_dofs())
-      if (!touched.count(g))
-        matrix.set(g, g, 1.);
+      hanging.add_entries_local_to_global(dofs, full_dsp, false);
+    full_pattern.copy_from(full_dsp);
+    full_matrix.reinit(full_pattern);
+    for (unsigned int c = 0; c < cell_dofs.size(); ++c)
+      hanging.distribute_local_to_global(cell_matrices[c], cell_dofs[c], full_matrix);
+
+    DynamicSparsityPattern dsp(unknowns.size());
+    for (unsigned int k = 0; k < unknowns.size(); ++k)
+      for (auto it = full_matrix.begin(unknowns[k]); it != full_matrix.end(unknowns[k]); ++it)
+        if (unknown_index[it->column()] != numbers::invalid_unsigned_int)
+          dsp.add(k, unknown_index[it->column()]);
+    SparsityPattern pattern;
+    pattern.copy_from(dsp);
+    matrix.reinit(pattern);
+    for (unsigned int k = 0; k < unknowns.size(); ++k)
+      for (auto it = full_matrix.begin(unknowns[k]); it != full_matrix.end(unknowns[k]); ++it)
+        if (unknown_index[it->column()] != numbers::invalid_unsigned_int)
+          matrix.set(k, unknown_index[it->column()], it->value());
     matrix.compress(VectorOperation::insert);
-    std::vector<std::vector<bool>> constant_modes;
-    DoFTools::extract_constant_modes(dof_handler, ComponentMask(dim, true), constant_modes);
+
+    std::vector<std::vector<bool>> dof_modes;
+    DoFTools::extract_constant_modes(dof_handler, ComponentMask(dim, true), dof_modes);
+    std::vector<std::vector<bool>> constant_modes(dim, std::vector<bool>(unknowns.size()));
+    for (unsigned int d = 0; d < dim; ++d)
+      for (unsigned int k = 0; k < unknowns.size(); ++k)
+        constant_modes[d][k] = dof_modes[d][unknowns[k]];
     TrilinosWrappers::PreconditionAMG::AdditionalData data;
     data.elliptic       = true;
     data.constant_modes = constant_modes;
@@ -98,35 +110,32 @@ namespace shism
   double
   MeshSmoother<dim>::smooth(VectorType &x, const double tolerance)
   {
-    const IndexSet owned = dof_handler.locally_owned_dofs();
-    MPI_Comm       comm  = dof_handler.get_communicator();
-    // the correction dx of the free dofs: A dx = -A x, dx = 0 on the dofs
-    // that are not free (x holds their positions)
-    TrilinosWrappers::MPI::Vector correction(owned, comm), rhs(owned, comm);
-    const unsigned int            n = dof_handler.get_fe().n_dofs_per_cell();
-    Vector<double>                cell_rhs(n);
-    for (unsigned int c = 0; c < cell_dofs.size(); ++c)
+    // the correction dx of the unknowns: A_uu dx = -(A x)_u, x holding the
+    // positions of every other dof
+    const types::global_dof_index n_dofs = dof_handler.n_dofs();
+    Vector<double>                x_all(n_dofs), residual(n_dofs);
+    for (types::global_dof_index g = 0; g < n_dofs; ++g)
+      x_all[g] = x[g];
+    full_matrix.vmult(residual, x_all);
+    Vector<double> rhs(unknowns.size()), correction(unknowns.size());
+    for (unsigned int k = 0; k < unknowns.size(); ++k)
+      rhs[k] = -residual[unknowns[k]];
+    if (rhs.l2_norm() > 0.)
       {
-        const auto &dofs = cell_dofs[c];
-        cell_rhs         = 0.;
-        for (unsigned int i = 0; i < n; ++i)
-          for (unsigned int j = 0; j < n; ++j)
-            cell_rhs(i) -= cell_matrices[c](i, j) * x[dofs[j]];
-        constraints.distribute_local_to_global(cell_rhs, dofs, rhs);
+        ReductionControl         control(200, 1e-300, tolerance);
+        SolverCG<Vector<double>> cg(control);
+        cg.solve(matrix, correction, rhs, amg);
       }
-    rhs.compress(VectorOperation::add);
-    ReductionControl control(200, 1e-300, tolerance);
-    SolverCG<TrilinosWrappers::MPI::Vector> cg(control);
-    cg.solve(matrix, correction, rhs, amg);
-    constraints.distribute(correction);
     double change = 0.;
-    for (const auto g : owned)
+    for (unsigned int k = 0; k < unknowns.size(); ++k)
       {
-        change = std::max(change, std::abs(correction[g]));
-        x[g] += correction[g];
+        change = std::max(change, std::abs(correction[k]));
+        x[unknowns[k]] += correction[k];
       }
+    // hanging dofs from their masters
+    hanging.distribute(x);
     x.update_ghost_values();
-    return Utilities::MPI::max(change, comm);
+    return change;
   }
 
   template class MeshSmoother<2>;

@@ -4,6 +4,8 @@
 
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/la_parallel_vector.h>
 #include <deal.II/lac/trilinos_precondition.h>
 #include <deal.II/lac/trilinos_sparse_matrix.h>
@@ -33,10 +35,12 @@ namespace shism
    * solution, and a band whose edges translate lagged behind them by a
    * growing distance (doc/ale.md). The non-divergence form needs a
    * logically rectangular stencil, which a multi-block mesh with hanging
-   * nodes does not have. The harmonic map is linear: its matrix and its
-   * Trilinos ML AMG preconditioner are built once at set-up, and each
-   * remap is one CG solve for the correction from where the Lagrangian
-   * step left the band (warm start), to `tolerance` of its initial residual.
+   * nodes does not have. The harmonic map is linear: its matrix, reduced
+   * to the band's unknowns, and its Trilinos ML AMG preconditioner are
+   * built once at set-up, and each remap is one CG solve for the
+   * correction from where the Lagrangian step left the band (warm start),
+   * to `tolerance` of its initial residual. One MPI rank (as the ALE
+   * remap).
    */
   template <int dim>
   class MeshSmoother
@@ -63,14 +67,18 @@ namespace shism
     const dealii::AffineConstraints<double> &hanging;
     std::shared_ptr<const dealii::Utilities::MPI::Partitioner> partitioner;
     std::vector<char>                        free_dof;
-    /// no correction on the dofs that are not free, hanging dofs from
-    /// their masters
-    dealii::AffineConstraints<double> constraints;
     /// per locally owned cell with an unknown: its dofs and its reference
     /// Laplacian (each component)
     std::vector<std::vector<dealii::types::global_dof_index>> cell_dofs;
     std::vector<dealii::FullMatrix<double>>                    cell_matrices;
-    dealii::TrilinosWrappers::SparseMatrix                     matrix;
-    dealii::TrilinosWrappers::PreconditionAMG                  amg;
+    /// the unknowns (free dofs) and each dof's index among them
+    std::vector<dealii::types::global_dof_index> unknowns;
+    std::vector<unsigned int>                    unknown_index;
+    /// the band cells' Laplacian over every dof, for the residual
+    dealii::SparsityPattern      full_pattern;
+    dealii::SparseMatrix<double> full_matrix;
+    /// its block of the unknowns, and the AMG of it
+    dealii::TrilinosWrappers::SparseMatrix    matrix;
+    dealii::TrilinosWrappers::PreconditionAMG amg;
   };
 } // namespace shism
