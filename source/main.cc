@@ -13,15 +13,18 @@
 #include <iostream>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace
 {
   const char *usage =
-    "usage: shism SCENE.prm                 run a scene\n"
-    "       shism --validate SCENE.prm      parse only\n"
-    "       shism --convergence N SCENE.prm refinement study at N levels\n"
-    "       shism --material-point FILE.prm one material point along a path\n"
-    "       shism --print-parameters        all parameters, documented\n";
+    "usage: shism [SETTINGS] SCENE.prm                 run a scene\n"
+    "       shism [SETTINGS] --validate SCENE.prm      parse only\n"
+    "       shism [SETTINGS] --convergence N SCENE.prm refinement study at N levels\n"
+    "       shism --material-point FILE.prm            one material point along a path\n"
+    "       shism --print-parameters                   all parameters, documented\n"
+    "SETTINGS: --set 'Section/.../Entry=value', repeated; applied after the\n"
+    "scene file (e.g. --set 'Body rod/Initial velocity=0; -250').\n";
 
   /**
    * Print an error that ends the run. An error may be found on some ranks
@@ -46,9 +49,9 @@ namespace
   }
 
   int
-  run_scene(const std::string &file)
+  run_scene(const std::string &file, const std::vector<std::string> &settings)
   {
-    shism::SceneFile scene(file);
+    shism::SceneFile scene(file, settings);
     if (scene.geometry == shism::Geometry::three_d)
       shism::Scene<3>(scene, 0, "", true).run();
     else
@@ -62,9 +65,19 @@ main(int argc, char **argv)
 {
   dealii::Utilities::MPI::MPI_InitFinalize mpi(argc, argv, 1);
   const bool root = dealii::Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0;
-  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> args;
+  std::vector<std::string> settings;
   try
     {
+      for (int k = 1; k < argc; ++k)
+        if (std::string(argv[k]) == "--set")
+          {
+            if (k + 1 == argc)
+              throw shism::InputError("--set needs 'Section/.../Entry=value'");
+            settings.emplace_back(argv[++k]);
+          }
+        else
+          args.emplace_back(argv[k]);
       if (args.size() == 1 && args[0] == "--print-parameters")
         {
           shism::SceneFile scene("");
@@ -74,7 +87,7 @@ main(int argc, char **argv)
         }
       if (args.size() == 2 && args[0] == "--validate")
         {
-          shism::SceneFile scene(args[1]);
+          shism::SceneFile scene(args[1], settings);
           if (root)
             std::cout << args[1] << ": valid scene (" << to_string(scene.geometry)
                       << ", " << scene.body_names.size() << " bodies)"
@@ -94,7 +107,7 @@ main(int argc, char **argv)
             throw shism::InputError("--convergence N: N = '" + args[1] +
                                     "' is not a number of levels; accepted: "
                                     "1..12");
-          return shism::ConvergenceStudy(args[2], n).run();
+          return shism::ConvergenceStudy(args[2], n, settings).run();
         }
       if (args.size() == 2 && args[0] == "--material-point")
         {
@@ -102,7 +115,7 @@ main(int argc, char **argv)
           return 0;
         }
       if (args.size() == 1 && args[0].rfind("--", 0) != 0)
-        return run_scene(args[0]);
+        return run_scene(args[0], settings);
       if (root)
         std::cerr << usage;
       return 2;

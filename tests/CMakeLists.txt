@@ -299,6 +299,12 @@ shism_test(bad_input_convergence_levels
 shism_test(bad_input_convergence_without_exact_solution
   bad-input x --args "--convergence 2 ${CMAKE_CURRENT_SOURCE_DIR}/prm/crushed-block.prm"
   --expect "entry 'Field' in subsection 'Exact solution': a refinement study needs an exact solution")
+shism_test(bad_input_set_unknown_entry
+  bad-input x --args "--set 'Time/End tme=1' --validate ${VERIFICATION}/lame-cylinder.prm"
+  --expect "--set 'Time/End tme=1' .*lame-cylinder.prm.*no entry 'End tme' in subsection 'Time'. accepted: .*End time")
+shism_test(bad_input_set_value_outside_pattern
+  bad-input x --args "--set 'Time/CFL=-1' --validate ${VERIFICATION}/lame-cylinder.prm"
+  --expect "--set 'Time/CFL=-1' .*The string <-1> does not match the given pattern")
 
 set_tests_properties(mpi_elastic_bar_band mpi_lame_cylinder mpi_elastic_bar_3d PROPERTIES PROCESSORS 2)
 add_subdirectory(analysis)

@@ -7,6 +7,7 @@ import csv
 import math
 import os
 import re
+import shlex
 import subprocess
 import sys
 
@@ -185,7 +186,7 @@ def reflection(args):
 
 
 def bad_input(args):
-    arguments = args.args.split() if args.args else [args.scene]
+    arguments = shlex.split(args.args) if args.args else [args.scene]
     out = run([args.shism] + arguments, expect_status=2)
     pattern = args.expect
     if pattern is None:

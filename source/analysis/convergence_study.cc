@@ -14,10 +14,12 @@
 
 namespace shism
 {
-  ConvergenceStudy::ConvergenceStudy(const std::string &file,
-                                     const unsigned int levels)
+  ConvergenceStudy::ConvergenceStudy(const std::string &             file,
+                                     const unsigned int              levels,
+                                     const std::vector<std::string> &settings_)
     : scene_file(file)
     , n_levels(levels)
+    , settings(settings_)
   {}
 
   int
@@ -28,7 +30,7 @@ namespace shism
     std::string            directory;
     for (unsigned int level = 0; level < n_levels; ++level)
       {
-        SceneFile scene(scene_file);
+        SceneFile scene(scene_file, settings);
         scene.prm.enter_subsection("Exact solution");
         const bool has_exact = scene.prm.get("Field") != "none";
         scene.prm.leave_subsection();

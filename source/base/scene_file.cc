@@ -113,7 +113,8 @@ namespace shism
     }
   } // namespace
 
-  SceneFile::SceneFile(const std::string &file_)
+  SceneFile::SceneFile(const std::string &             file_,
+                       const std::vector<std::string> &settings)
     : file(file_)
   {
     if (file.empty())
@@ -167,6 +168,71 @@ namespace shism
     }
     declare_all();
     parse_with_clear_errors();
+    for (const auto &setting : settings)
+      apply_setting(setting);
+  }
+
+  void
+  SceneFile::apply_setting(const std::string &setting)
+  {
+    const std::string where = "--set '" + setting + "' (scene " + file + ")";
+    const auto        equal = setting.find('=');
+    if (equal == std::string::npos)
+      throw InputError(where + ": expected Section/.../Entry=value");
+    const std::string path  = dealii::Utilities::trim(setting.substr(0, equal));
+    const std::string value = dealii::Utilities::trim(setting.substr(equal + 1));
+    const auto        slash = path.rfind('/');
+    const std::string section =
+      slash == std::string::npos ? "" : path.substr(0, slash);
+    const std::string entry =
+      slash == std::string::npos ? path : path.substr(slash + 1);
+    if (section.empty() &&
+        (entry == "Geometry" || entry == "Bodies" || entry == "Contact pairs"))
+      throw InputError(where + ": '" + entry +
+                       "' decides which sections exist; set it in the scene "
+                       "file");
+    const auto entries = declared_entries(prm);
+    const auto it      = entries.find(section);
+    if (it == entries.end())
+      {
+        std::string accepted;
+        for (const auto &[p, list] : entries)
+          if (p.find('/') == std::string::npos && !p.empty())
+            accepted += (accepted.empty() ? "" : ", ") + p;
+        throw InputError(where + ": no subsection '" + section +
+                         "'; top-level subsections: " + accepted);
+      }
+    if (std::find(it->second.begin(), it->second.end(), entry) ==
+        it->second.end())
+      {
+        std::string accepted;
+        for (const auto &name : it->second)
+          accepted += (accepted.empty() ? "" : ", ") + name;
+        throw InputError(where + ": no entry '" + entry + "' in " +
+                         (section.empty() ? std::string("the top level") :
+                                            "subsection '" + section + "'") +
+                         "; accepted: " + accepted);
+      }
+    const auto levels = dealii::Utilities::split_string_list(section, '/');
+    for (const auto &level : levels)
+      if (!level.empty())
+        prm.enter_subsection(level);
+    try
+      {
+        prm.set(entry, value);
+      }
+    catch (const dealii::ExceptionBase &e)
+      {
+        for (const auto &level : levels)
+          if (!level.empty())
+            prm.leave_subsection();
+        std::ostringstream info;
+        e.print_info(info);
+        throw InputError(where + ": " + dealii::Utilities::trim(info.str()));
+      }
+    for (const auto &level : levels)
+      if (!level.empty())
+        prm.leave_subsection();
   }
 
   void

@@ -1,6 +1,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 namespace shism
 {
@@ -14,14 +15,17 @@ namespace shism
   class ConvergenceStudy
   {
   public:
-    ConvergenceStudy(const std::string &scene_file, unsigned int n_levels);
+    ConvergenceStudy(const std::string &             scene_file,
+                     unsigned int                    n_levels,
+                     const std::vector<std::string> &settings = {});
 
     /// Returns the process exit status.
     int
     run() const;
 
   private:
-    std::string  scene_file;
-    unsigned int n_levels;
+    std::string              scene_file;
+    unsigned int             n_levels;
+    std::vector<std::string> settings;
   };
 } // namespace shism

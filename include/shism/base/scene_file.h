@@ -15,13 +15,18 @@ namespace shism
    * contact pair names, which
    * decide what the second declares). Every error becomes an InputError
    * naming the file, the line, the entry and what is accepted.
+   *
+   * `settings` ("Section/Subsection/Entry=value", from the command line's
+   * --set) are applied after the file, so that a study driver can vary one
+   * entry of a scene without copying it.
    */
   class SceneFile
   {
   public:
     /// Parse `file`; `file` empty: declare with one body "body" and one
     /// contact pair "pair" (for --print-parameters).
-    explicit SceneFile(const std::string &file);
+    explicit SceneFile(const std::string &             file,
+                       const std::vector<std::string> &settings = {});
 
     dealii::ParameterHandler prm;
     std::string              file;
@@ -46,5 +51,7 @@ namespace shism
     declare_all();
     void
     parse_with_clear_errors();
+    void
+    apply_setting(const std::string &setting);
   };
 } // namespace shism
