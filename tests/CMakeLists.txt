@@ -226,14 +226,17 @@ add_test(NAME ale_block_at_rest_band
   tracking ${CMAKE_SOURCE_DIR}/prm/ale/block-at-rest-band.prm --body block
   --centroid 120 70 --velocity 0.4 0.2 --cell 1 --band-departure 1e-6
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
-# SHISM on a coarse mesh (1 mm at the rod), 12 us of shot 1831: mass with
-# the outflow and the energy balance through contact, remap and tracking.
-# The axial momentum drifts by 1e-4 at this level (2.6e-6 at 0.4 mm cells),
-# source not found yet (doc/shism.md): printed, not asserted.
+# SHISM on a coarse mesh (1 mm at the rod), 12 us of shot 1831: mass and
+# axial momentum with the outflow, and the energy balance, through contact,
+# remap and tracking; in both frames, whose speeds must agree to 1 % of the
+# speed the rod lost (Galilean invariance).
 add_test(NAME shism_coarse_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --axis y --tol 1e-10
-  --momentum-printed-only
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME shism_coarse_frames
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  frames ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --tol 1e-10 --rel-tol 0.01
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the aluminium piston on an Eulerian mesh tracking the piston: the fronts
 # in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %

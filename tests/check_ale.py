@@ -112,6 +112,39 @@ def chords(args):
             fail(f"chord along axis {axis} off by {error:+.3e} > {args.tol}")
 
 
+def frames(args):
+    """A SHISM scene in the forward and the reverse-ballistic frame: both
+    conserve mass, axial momentum (with the outflow) and energy, and the
+    penetrator's speed relative to the target agrees, measured against the
+    speed it lost."""
+    speeds = []
+    for frame in ("forward", "reverse ballistic"):
+        directory = output_directory(args.scene) + "-" + frame.replace(" ", "-")
+        out = run([args.shism, "--set", f"SHISM/Frame={frame}",
+                   "--set", f"Output/Directory={directory}", args.scene])
+        with open(directory + "/history.csv") as f:
+            history = list(csv.DictReader(f))
+        mass = max(abs(float(r["mass_error"])) for r in history)
+        momentum = momentum_drift(history, "y")
+        energy = summary_value(out, "largest relative energy error")
+        strike = float(re.search(r"SHISM: .*?, (\S+) m/s, ", out).group(1))
+        m = re.search(r"penetrator \S+: .* axial velocity (\S+) m/s", out)
+        if not m:
+            fail(f"no penetrator line in the {frame} output")
+        speeds.append(float(m.group(1)))
+        print(f"{frame}: axial velocity {speeds[-1]:.6f} m/s (striking {strike:g}); mass "
+              f"{mass:.2e}, momentum {momentum:.2e}, energy balance {energy:.2e}")
+        for name, value in (("mass", mass), ("momentum", momentum), ("energy", energy)):
+            if not value <= args.tol:
+                fail(f"{frame}: {name} error {value} > {args.tol}")
+    lost = strike - speeds[0]
+    difference = abs(speeds[1] - speeds[0]) / lost
+    print(f"frames differ by {abs(speeds[1] - speeds[0]):.3e} m/s, {difference:.2e} of the "
+          f"{lost:.4f} m/s the penetrator lost")
+    if not difference <= args.rel_tol:
+        fail(f"frames differ by {difference:.3e} of the speed lost > {args.rel_tol}")
+
+
 def conservation(args):
     """Mass (with what left the mesh), momentum along an axis and the
     energy balance (with the kinetic energy the remap dissipates) at every
@@ -126,9 +159,7 @@ def conservation(args):
     dissipated = float(last["remap_dissipation"]) / float(first["kinetic"])
     print(f"mass {mass:.2e}, momentum along {args.axis} {momentum:.2e}, energy balance "
           f"{energy:.2e}; the remap dissipated {dissipated:.3e} of the initial kinetic energy")
-    checked = [("mass", mass), ("energy", energy)]
-    if not args.momentum_printed_only:
-        checked.append(("momentum", momentum))
+    checked = [("mass", mass), ("momentum", momentum), ("energy", energy)]
     for name, value in checked:
         if not value <= args.tol:
             fail(f"{name} error {value} > {args.tol}")
@@ -142,9 +173,11 @@ def main():
     c.add_argument("scene")
     c.add_argument("--axis", default="x")
     c.add_argument("--tol", type=float, required=True)
-    c.add_argument("--momentum-printed-only", action="store_true",
-                   help="print the momentum drift but do not assert it (an open item, "
-                        "named where the test is declared)")
+    f = sub.add_parser("frames")
+    f.add_argument("scene")
+    f.add_argument("--tol", type=float, required=True, help="conservation, relative")
+    f.add_argument("--rel-tol", type=float, required=True,
+                   help="difference of the two frames' speeds over the speed lost")
     t = sub.add_parser("translation")
     t.add_argument("scene")
     t.add_argument("--body", required=True)
@@ -172,7 +205,7 @@ def main():
     h.add_argument("--tol", type=float, required=True)
     args = p.parse_args()
     {"conservation": conservation, "translation": translation, "tracking": tracking,
-     "chords": chords}[args.what](args)
+     "chords": chords, "frames": frames}[args.what](args)
     print("CHECK PASSED")
 
 

@@ -27,6 +27,20 @@ namespace shism
                       "The ALE body of the target and the void around it (Mesh/Generator "
                       "= shism target, Mesh motion = ale, Prescribed boundary ids = 4, "
                       "Tracking = centre of mass of the penetrator).");
+    prm.declare_entry("Striking velocity",
+                      "0",
+                      Patterns::Double(0.),
+                      "Speed of the penetrator relative to the target at t = 0, along -y, "
+                      "m/s; required (> 0). The module sets both bodies' initial velocities "
+                      "from it and the frame: leave their 'Initial velocity' unset.");
+    prm.declare_entry("Frame",
+                      "forward",
+                      Patterns::Selection("forward|reverse ballistic"),
+                      "forward: the penetrator flies at the striking velocity into a target "
+                      "at rest; reverse ballistic: the target (plate and void) moves at the "
+                      "striking velocity (+y) onto a penetrator at rest. Velocities and the "
+                      "tip position in the outputs are relative to the undisturbed target in "
+                      "both frames, so the two must agree (Galilean invariance).");
     prm.declare_entry("Separation time",
                       "2e-6",
                       Patterns::Double(0.),
@@ -49,6 +63,8 @@ namespace shism
     penetrator_name = prm.get("Penetrator");
     target_name     = prm.get("Target");
     separation_time = prm.get_double("Separation time");
+    striking_velocity = prm.get_double("Striking velocity");
+    reverse_ballistic = prm.get("Frame") == "reverse ballistic";
     if (!active())
       return;
     auto fail = [&](const char *entry, const std::string &problem, const std::string &accepted) {
@@ -63,6 +79,8 @@ namespace shism
     prm.enter_subsection("Geometry");
     geometry.parse_parameters(prm, {context.file, context.section + "/Geometry"});
     prm.leave_subsection();
+    if (!(striking_velocity > 0.))
+      fail("Striking velocity", "is not set", "the impact speed, m/s (> 0)");
   }
 
   template <int dim>
@@ -99,6 +117,20 @@ namespace shism
            "Tracked body",
            "the target's mesh must track the penetrator",
            "Tracking = centre of mass, Tracked body = " + penetrator_name);
+    for (const auto *body : {penetrator, target})
+      if (body->has_initial_velocity())
+        fail("Body " + body->name(),
+             "Initial velocity",
+             "the SHISM module sets the initial velocities from SHISM/Striking velocity "
+             "and SHISM/Frame",
+             "0 (leave it unset)");
+    Tensor<1, dim> rod_velocity, target_velocity;
+    if (reverse_ballistic)
+      target_velocity[dim - 1] = striking_velocity;
+    else
+      rod_velocity[dim - 1] = -striking_velocity;
+    penetrator->set_uniform_initial_velocity(rod_velocity);
+    target->set_uniform_initial_velocity(target_velocity);
     if (target->has_material_region())
       fail(target_ale + "/Material region",
            "Shape",
@@ -182,7 +214,15 @@ namespace shism
   ShismCoupling<dim>::axial_velocity() const
   {
     const EnergyLedger l = penetrator->ledger();
-    return -l.momentum[dim - 1] / l.mass;
+    return -l.momentum[dim - 1] / l.mass + target_frame_velocity();
+  }
+
+  template <int dim>
+  double
+  ShismCoupling<dim>::tip_position(const double t) const
+  {
+    return penetrator->current_position().local_element(tip_dofs[dim - 1]) -
+           target_frame_velocity() * t;
   }
 
   template <int dim>
@@ -200,8 +240,7 @@ namespace shism
     const double v = axial_velocity();
     velocity_history.emplace_back(t, v);
     if (history.is_open())
-      history << t << ',' << penetrator->current_position().local_element(tip_dofs[dim - 1])
-              << ',' << v << ',' << force << '\n';
+      history << t << ',' << tip_position(t) << ',' << v << ',' << force << '\n';
   }
 
   template <int dim>
@@ -211,7 +250,7 @@ namespace shism
     if (!active())
       return "";
     const double v     = axial_velocity();
-    const double tip_y = penetrator->current_position().local_element(tip_dofs[dim - 1]);
+    const double tip_y = tip_position(t);
     const bool   through = tip_y < geometry.plate_back();
     // free: no contact force, or a speed that no longer changes (a rod
     // rubbing on debris), over the last separation time
@@ -228,7 +267,7 @@ namespace shism
                           through              ? "undecided: past the back face, still slowed by contact" :
                                                  "undecided: not through the plate yet";
     s << "penetrator " << penetrator_name << ": mass " << 1e3 * penetrator->ledger().mass
-      << " g, tip at y = " << tip_y << " m (plate back face "
+      << " g, tip at y = " << tip_y << " m in the target's frame (plate back face "
       << geometry.plate_back() << " m), axial velocity " << v << " m/s, last contact at t = "
       << last_contact_time << " s: " << verdict << '\n';
     s << "residual velocity: " << (through && free && v > 0. ? v : 0.) << " m/s";
@@ -239,8 +278,11 @@ namespace shism
   std::string
   ShismCoupling<dim>::description() const
   {
-    return "SHISM: penetrator " + penetrator_name + ", target " + target_name + "; " +
-           geometry.description();
+    return "SHISM: penetrator " + penetrator_name + ", target " + target_name + ", " +
+           Utilities::to_string(striking_velocity) + " m/s, " +
+           (reverse_ballistic ? "reverse ballistic (the target moves)" :
+                                "forward (the penetrator moves)") +
+           "; " + geometry.description();
   }
 
   template class ShismCoupling<2>;

@@ -19,6 +19,7 @@
 #include <shism/lagrange/q1_geometry.h>
 #include <shism/mesh/face_orientation.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -207,6 +208,14 @@ namespace shism
     prm.leave_subsection();
     initial_velocity =
       parse_function<dim>(prm, "Initial velocity", dim, context);
+    {
+      const auto components =
+        Utilities::split_string_list(prm.get("Initial velocity"), ';');
+      initial_velocity_is_set =
+        std::any_of(components.begin(), components.end(), [](const std::string &c) {
+          return c != "0";
+        });
+    }
     prm.enter_subsection("Energy deposit");
     deposit_energy = prm.get_double("Energy");
     deposit_radius = prm.get_double("Radius");
@@ -434,6 +443,7 @@ namespace shism
     const auto history_names = material->history_names();
     state.n_history = history_names.size();
     state.resize(n_cells);
+    corner_mass_fractions.resize(n_cells);
     failed_history = std::find(history_names.begin(), history_names.end(), "failed") -
                      history_names.begin();
     if (has_void)
@@ -493,6 +503,7 @@ namespace shism
             state.mass[c] *= state.volume_fraction[c];
           }
         const auto w     = lumped_mass_fractions<dim>(x, axisymmetric);
+        corner_mass_fractions[c] = w;
         for (unsigned int v = 0; v < n_vertices; ++v)
           for (unsigned int d = 0; d < dim; ++d)
             mass.local_element(cell_dofs[(c * n_vertices + v) * dim + d]) +=
@@ -620,7 +631,11 @@ namespace shism
             cell->get_dof_indices(dof_indices);
             for (unsigned int v = 0; v < n_vertices; ++v)
               {
-                initial_velocity->vector_value(cell->vertex(v), value);
+                if (uniform_initial_velocity)
+                  for (unsigned int d = 0; d < dim; ++d)
+                    value[d] = (*uniform_initial_velocity)[d];
+                else
+                  initial_velocity->vector_value(cell->vertex(v), value);
                 for (unsigned int d = 0; d < dim; ++d)
                   if (!std::isfinite(value[d]))
                     throw InputError::for_entry(

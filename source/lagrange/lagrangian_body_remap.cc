@@ -130,12 +130,14 @@ namespace shism
     // void, theta = 0: its nodes take its velocity, so that a node of
     // little mass (at an interface) gets a mean of bounded cell velocities
     // and not the difference of two small momenta.
-    std::vector<std::array<double, 1u << dim>> w_old(n_cells), w_new(n_cells);
+    // The old weights are those that built the nodal masses (not those of
+    // the cells' shape after the Lagrangian step): then the cell momenta
+    // M_c u_c sum to the nodal momentum exactly.
+    const std::vector<std::array<double, n_vertices>> &w_old = corner_mass_fractions;
+    std::vector<std::array<double, n_vertices>>        w_new(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         double x[n_vertices][dim];
-        gather(c, position, x);
-        w_old[c] = lumped_mass_fractions<dim>(x, axisymmetric);
         gather(c, target, x);
         w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
       }
@@ -204,6 +206,7 @@ namespace shism
         state.volume[c]  = new_cells[c].volume;
         state.density[c] = density_new[c];
       }
+    corner_mass_fractions = std::move(w_new);
     position = target;
     if (has_void)
       extend_velocity_into_void();

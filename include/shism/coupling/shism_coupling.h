@@ -77,9 +77,24 @@ namespace shism
     double
     axial_velocity() const;
 
+    /// The undisturbed target's velocity along y: 0 in the forward frame,
+    /// the striking velocity in the reverse-ballistic frame.
+    double
+    target_frame_velocity() const
+    {
+      return reverse_ballistic ? striking_velocity : 0.;
+    }
+
+    /// Axial position of the penetrator's tip relative to the undisturbed
+    /// target (its position in the forward frame), m.
+    double
+    tip_position(double t) const;
+
     const ParameterContext context;
     std::string            penetrator_name, target_name;
-    double                 separation_time = 0.;
+    double                 separation_time   = 0.;
+    double                 striking_velocity = 0.;
+    bool                   reverse_ballistic = false;
     PerforationGeometry    geometry;
 
     LagrangianBody<dim> *       penetrator = nullptr;

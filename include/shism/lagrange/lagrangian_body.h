@@ -122,9 +122,11 @@ namespace shism
     double
     contact_inverse_mass(const unsigned int local_dof) const
     {
-      if (velocity_is_set[local_dof])
-        return 0.;
-      return inverse_mass[local_dof] > 0. ? inverse_mass[local_dof] : -1.;
+      // a node without mass is void whatever its velocity conditions: a
+      // void node on the axis must not anchor the contact axially
+      if (!(inverse_mass[local_dof] > 0.))
+        return -1.;
+      return velocity_is_set[local_dof] ? 0. : inverse_mass[local_dof];
     }
 
     /// The velocity of the previous step's drift, v^{n-1/2}.
@@ -288,6 +290,22 @@ namespace shism
       has_void = true;
     }
 
+    /// The initial velocity is this uniform vector instead of the
+    /// parameters' 'Initial velocity' (the SHISM frames; call before
+    /// set-up).
+    void
+    set_uniform_initial_velocity(const dealii::Tensor<1, dim> &v)
+    {
+      uniform_initial_velocity = v;
+    }
+
+    /// 'Initial velocity' was set in the parameters (not zero).
+    bool
+    has_initial_velocity() const
+    {
+      return initial_velocity_is_set;
+    }
+
     /// The material region was set in the parameters.
     bool
     has_material_region() const
@@ -402,6 +420,8 @@ namespace shism
     BoundaryConditions<dim> boundary_conditions;
     std::unique_ptr<MaterialModel>             material;
     std::unique_ptr<dealii::FunctionParser<dim>> initial_velocity;
+    bool                                         initial_velocity_is_set = false;
+    std::optional<dealii::Tensor<1, dim>>        uniform_initial_velocity;
     std::function<void(dealii::Triangulation<dim> &)> coarse_mesh;
     double linear_viscosity;
     double quadratic_viscosity;
@@ -489,6 +509,12 @@ namespace shism
     std::unique_ptr<CellRemap<dim>>  cell_remap;
     unsigned int                     steps_since_remap = 0;
     std::vector<double>              initial_cell_mass;
+    /// Per cell: the lumped-mass fractions that built the nodal masses (at
+    /// set-up, then at each remap's new mesh). The remap's cell velocities
+    /// are taken with these, not with the fractions of the cells' shape
+    /// after the Lagrangian step, so that they carry exactly the nodal
+    /// momentum: sum_c M_c sum_k w_ck v_k = sum_k m_k v_k.
+    std::vector<std::array<double, n_vertices>> corner_mass_fractions;
 
     // last good state, restored when a step fails
     VectorType saved_position, saved_velocity, saved_force;
