@@ -229,7 +229,8 @@ add_test(NAME ale_block_at_rest_band
 # SHISM on a coarse mesh (1 mm at the rod), 12 us of shot 1831: mass and
 # axial momentum with the outflow, and the energy balance, through contact,
 # remap and tracking; in both frames, whose speeds must agree to 1 % of the
-# speed the rod lost (Galilean invariance).
+# speed the rod lost (Galilean invariance); the mass lost to contact overlap
+# stays below 0.1 % of the plate.
 add_test(NAME shism_coarse_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --axis y --tol 1e-10
@@ -237,6 +238,7 @@ add_test(NAME shism_coarse_conservation
 add_test(NAME shism_coarse_frames
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   frames ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --tol 1e-10 --rel-tol 0.01
+  --max-overlap 1e-3
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the aluminium piston on an Eulerian mesh tracking the piston: the fronts
 # in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %

@@ -132,8 +132,13 @@ def frames(args):
         if not m:
             fail(f"no penetrator line in the {frame} output")
         speeds.append(float(m.group(1)))
+        overlap = float(re.search(r"mass lost to contact overlap .* kg = (\S+) of the plate",
+                                  out).group(1))
         print(f"{frame}: axial velocity {speeds[-1]:.6f} m/s (striking {strike:g}); mass "
-              f"{mass:.2e}, momentum {momentum:.2e}, energy balance {energy:.2e}")
+              f"{mass:.2e}, momentum {momentum:.2e}, energy balance {energy:.2e}, overlap "
+              f"{overlap:.2e} of the plate")
+        if not overlap <= args.max_overlap:
+            fail(f"{frame}: overlap {overlap} of the plate > {args.max_overlap}")
         for name, value in (("mass", mass), ("momentum", momentum), ("energy", energy)):
             if not value <= args.tol:
                 fail(f"{frame}: {name} error {value} > {args.tol}")
@@ -178,6 +183,8 @@ def main():
     f.add_argument("--tol", type=float, required=True, help="conservation, relative")
     f.add_argument("--rel-tol", type=float, required=True,
                    help="difference of the two frames' speeds over the speed lost")
+    f.add_argument("--max-overlap", type=float, required=True,
+                   help="target mass lost to contact overlap, fraction of the plate")
     t = sub.add_parser("translation")
     t.add_argument("scene")
     t.add_argument("--body", required=True)

@@ -362,7 +362,7 @@ namespace shism
   CellRemap<dim>::add_face_fluxes(const std::vector<double> &flux,
                                   std::vector<double> &      amount) const
   {
-    last_outflow = 0.;
+    last_outflow = last_separate_outflow = 0.;
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
         const auto &face = topology.faces[f];
@@ -370,7 +370,12 @@ namespace shism
         if (face.cells[1] >= 0)
           amount[face.cells[1]] -= flux[f];
         else
-          last_outflow -= flux[f];
+          {
+            last_outflow -= flux[f];
+            if (std::find(separate_ids.begin(), separate_ids.end(), face.boundary_id) !=
+                separate_ids.end())
+              last_separate_outflow -= flux[f];
+          }
       }
   }
 

@@ -66,6 +66,8 @@ namespace shism
             Face face;
             face.cells[0] = c;
             face.cells[1] = other;
+            if (other < 0)
+              face.boundary_id = cell->face(f)->boundary_id();
             for (unsigned int k = 0; k < n_face_vertices; ++k)
               face.vertices[k] =
                 vertex_dofs(GeometryInfo<dim>::face_to_cell_vertices(f, k));

@@ -1,5 +1,6 @@
 #include <deal.II/base/mpi.h>
 
+#include <shism/analysis/cavity_expansion_perforation.h>
 #include <shism/base/input_error.h>
 #include <shism/coupling/shism_coupling.h>
 
@@ -52,6 +53,25 @@ namespace shism
     prm.enter_subsection("Geometry");
     PerforationGeometry::declare_parameters(prm);
     prm.leave_subsection();
+    prm.enter_subsection("Analytic model");
+    prm.declare_entry("Yield stress",
+                      "276e6",
+                      Patterns::Double(0.),
+                      "Y of the cavity-expansion model's elastic-perfectly plastic target, "
+                      "Pa (6061-T651: 276 MPa; ../shared/validation/forrestal.md).");
+    prm.declare_entry("Young's modulus",
+                      "68.9e9",
+                      Patterns::Double(0.),
+                      "E of the model's target, Pa (6061-T651: 68.9 GPa).");
+    prm.declare_entry("Inertia factor",
+                      "1",
+                      Patterns::Double(0.),
+                      "beta of the cavity-wall stress sigma_s + beta rho_t (V tan phi)^2.");
+    prm.declare_entry("Friction",
+                      "0",
+                      Patterns::Double(0.),
+                      "Coulomb coefficient mu on the nose in the model.");
+    prm.leave_subsection();
   }
 
   template <int dim>
@@ -63,6 +83,12 @@ namespace shism
     penetrator_name = prm.get("Penetrator");
     target_name     = prm.get("Target");
     separation_time = prm.get_double("Separation time");
+    prm.enter_subsection("Analytic model");
+    model_yield_stress   = prm.get_double("Yield stress");
+    model_youngs_modulus = prm.get_double("Young's modulus");
+    model_inertia_factor = prm.get_double("Inertia factor");
+    model_friction       = prm.get_double("Friction");
+    prm.leave_subsection();
     striking_velocity = prm.get_double("Striking velocity");
     reverse_ballistic = prm.get("Frame") == "reverse ballistic";
     if (!active())
@@ -206,6 +232,7 @@ namespace shism
         history.open(directory + "/penetrator.csv");
         history << "time,tip_y,axial_velocity,axial_contact_force\n" << std::setprecision(12);
       }
+    target_initial_mass = target->ledger().mass;
     observe(0., true);
   }
 
@@ -270,6 +297,27 @@ namespace shism
       << " g, tip at y = " << tip_y << " m in the target's frame (plate back face "
       << geometry.plate_back() << " m), axial velocity " << v << " m/s, last contact at t = "
       << last_contact_time << " s: " << verdict << '\n';
+    const double lost    = target->prescribed_outflow();
+    const double outflow = target->ledger().outflow_mass;
+    s << "target " << target_name << ": mass lost to contact overlap (through the contact "
+      << "surface) " << lost << " kg = " << lost / target_initial_mass
+      << " of the plate; booked out of the domain elsewhere " << outflow - lost << " kg\n";
+    // Forrestal et al. (1987) for this rod and plate: rigid rod, cylindrical
+    // cavity expansion (include/shism/analysis/cavity_expansion_perforation.h)
+    const double plate_volume = M_PI * std::pow(geometry.radius(), 2) * geometry.thickness();
+    const CavityExpansionPerforation model(
+      {penetrator->ledger().mass,
+       geometry.rod_shank_radius(),
+       geometry.nose_half_angle(),
+       geometry.thickness(),
+       target_initial_mass / plate_volume,
+       CavityExpansionPerforation::cylindrical_cavity_strength(model_yield_stress,
+                                                               model_youngs_modulus),
+       model_inertia_factor,
+       model_friction});
+    s << "cavity-expansion model (rigid rod, beta = " << model_inertia_factor
+      << ", mu = " << model_friction << "): ballistic limit " << model.ballistic_limit()
+      << " m/s, residual velocity " << model.residual_velocity(striking_velocity) << " m/s\n";
     s << "residual velocity: " << (through && free && v > 0. ? v : 0.) << " m/s";
     return s.str();
   }

@@ -523,6 +523,7 @@ namespace shism
         remap_topology = RemapTopology<dim>::build(dof_handler, partitioner);
         initial_cell_mass = state.mass;
         cell_remap     = std::make_unique<CellRemap<dim>>(remap_topology, axisymmetric);
+        cell_remap->book_separately(prescribed_ids);
         steps_since_remap = 0;
       }
 
@@ -664,6 +665,7 @@ namespace shism
     // velocity enters the viscous part of the first stable step
     hourglass_work = viscous_work = damping_work = external_work =
       contact_work = remap_dissipation = outflow_energy = outflow_mass = 0.;
+    prescribed_outflow_mass = 0.;
     if (axisymmetric)
       {
         compute_kinematics<true>(0.);

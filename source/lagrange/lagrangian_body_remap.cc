@@ -238,6 +238,7 @@ namespace shism
       }
     cell_remap->remap_material_mass(material_density, new_mass, remap_reconstruction);
     outflow_mass += cell_remap->outflow();
+    prescribed_outflow_mass += cell_remap->outflow_through_separate();
     density_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       {

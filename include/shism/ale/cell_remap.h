@@ -118,6 +118,20 @@ namespace shism
       return last_outflow;
     }
 
+    /// The part of outflow() through the boundaries `ids` (set once; a
+    /// SHISM target's contact surface, where outflow is overlap with the
+    /// penetrator).
+    void
+    book_separately(const std::vector<unsigned int> &ids)
+    {
+      separate_ids = ids;
+    }
+    double
+    outflow_through_separate() const
+    {
+      return last_separate_outflow;
+    }
+
   private:
     /// Least-squares gradients (limited: Barth-Jespersen); where `masked`,
     /// neighbours that hold no carrier (void) are left out.
@@ -165,7 +179,8 @@ namespace shism
     std::vector<dealii::Tensor<2, dim>> least_squares_inverse;
     /// old vertex positions of each cell (the limiter's evaluation points)
     std::vector<std::array<dealii::Point<dim>, 1u << dim>> cell_vertices;
-    mutable double last_outflow = 0.;
+    mutable double            last_outflow = 0., last_separate_outflow = 0.;
+    std::vector<unsigned int> separate_ids;
     /// what the specific fields go with (the mass of the last remap_mass()
     /// or remap_material_mass(); the material volume in between): per face
     /// its flux, per cell its old and new amount

@@ -36,6 +36,8 @@ namespace shism
     {
       int                                        cells[2];
       std::array<VertexDofs, n_face_vertices>    vertices;
+      /// the mesh's boundary id of a boundary face
+      dealii::types::boundary_id boundary_id = dealii::numbers::invalid_boundary_id;
     };
 
     std::vector<std::array<VertexDofs, n_vertices>> cell_dofs;

@@ -75,6 +75,29 @@ namespace shism
       return length;
     }
 
+    /// The dimensions the analytic model takes (CavityExpansionPerforation):
+    /// shank radius, m; nose half-angle, rad; plate thickness and radius, m.
+    double
+    rod_shank_radius() const
+    {
+      return shank_radius;
+    }
+    double
+    nose_half_angle() const
+    {
+      return half_angle;
+    }
+    double
+    thickness() const
+    {
+      return plate_thickness;
+    }
+    double
+    radius() const
+    {
+      return plate_radius;
+    }
+
     std::string
     description() const;
 

@@ -95,6 +95,10 @@ namespace shism
     double                 separation_time   = 0.;
     double                 striking_velocity = 0.;
     bool                   reverse_ballistic = false;
+    // the analytic model's target (SHISM/Analytic model)
+    double model_yield_stress = 0., model_youngs_modulus = 0., model_inertia_factor = 0.,
+           model_friction = 0.;
+    double target_initial_mass = 0.;
     PerforationGeometry    geometry;
 
     LagrangianBody<dim> *       penetrator = nullptr;

@@ -299,6 +299,15 @@ namespace shism
       uniform_initial_velocity = v;
     }
 
+    /// Material mass the remap carried out through the prescribed
+    /// boundaries (a SHISM target: overlap with the penetrator), kg; part
+    /// of the outflow of ledger(). Collective.
+    double
+    prescribed_outflow() const
+    {
+      return dealii::Utilities::MPI::sum(prescribed_outflow_mass, communicator);
+    }
+
     /// 'Initial velocity' was set in the parameters (not zero).
     bool
     has_initial_velocity() const
@@ -529,6 +538,8 @@ namespace shism
     double remap_dissipation = 0.;
     double outflow_energy    = 0.;
     double outflow_mass      = 0.;
+    /// the part of outflow_mass through the prescribed boundaries
+    double prescribed_outflow_mass = 0.;
     std::array<double, 3> outflow_momentum{{0., 0., 0.}};
   };
 } // namespace shism
