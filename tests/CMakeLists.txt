@@ -106,9 +106,9 @@ shism_test(two_bodies
   same ${CMAKE_CURRENT_SOURCE_DIR}/prm/two-bodies.prm ${VERIFICATION}/elastic-bar-plane-strain.prm
   --rel-tol 1e-12)
 
-# The default scene runs and conserves energy
-shism_test(default_scene
-  history ${CMAKE_SOURCE_DIR}/prm/default.prm --min-steps 400
+# The elastic rod on a wall runs and conserves energy
+shism_test(elastic_rod_wall_energy
+  history ${VERIFICATION}/elastic-rod-wall.prm --min-steps 400
   --max-energy-error 1e-3 --max-hourglass-fraction 0.01)
 
 # Contact (prm/contact; numbers in doc/verification.md). Every iterative-
