@@ -848,7 +848,12 @@ namespace shism
 
         CellGeometry<dim> g;
         compute_geometry<axisymmetric>(x, g);
-        if (!(g.min_corner_jacobian > 0.))
+        // An empty cell of a body with void carries nothing: its shape
+        // matters only to the swept faces of the remap, which stops the run
+        // if material would enter it inverted. (A SHISM target's void cell at
+        // the rod's tip folds when the tip is crushed after breakout.)
+        const bool empty = has_void && !(state.mass[c] > 0.);
+        if (!(g.min_corner_jacobian > 0.) && !empty)
           {
             Point<dim> centre;
             for (unsigned int k = 0; k < n_vertices; ++k)
@@ -1452,6 +1457,8 @@ namespace shism
       {
         l.internal += state.mass[c] * state.specific_internal_energy[c];
         l.mass += state.mass[c];
+        if (has_void && !(state.mass[c] > 0.))
+          continue; // the quality of the cells with material
         double x[n_vertices][dim];
         gather(c, position, x);
         if constexpr (dim == 2)

@@ -239,6 +239,12 @@ namespace shism
     cell_remap->remap_material_mass(material_density, new_mass, remap_reconstruction);
     outflow_mass += cell_remap->outflow();
     prescribed_outflow_mass += cell_remap->outflow_through_separate();
+    for (unsigned int c = 0; c < n_cells; ++c)
+      if (new_mass[c] > 0. && !(new_cells[c].volume > 0.))
+        fail("material remapped into an inverted cell",
+             cell_reference_centre[c],
+             "(reference centre) mass " + Utilities::to_string(new_mass[c]) + " kg, volume " +
+               Utilities::to_string(new_cells[c].volume) + " m^3");
     density_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       {
