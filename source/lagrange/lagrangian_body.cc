@@ -17,6 +17,7 @@
 #include <shism/base/simulation_failure.h>
 #include <shism/lagrange/lagrangian_body.h>
 #include <shism/lagrange/q1_geometry.h>
+#include <shism/material/fracture_model.h>
 #include <shism/mesh/face_orientation.h>
 
 #include <algorithm>
@@ -879,7 +880,7 @@ namespace shism
                                          phi * state.volume[c],
                                          state.mass[c],
                                          reference_density,
-                                         failed != 0.);
+                                         has_failed(failed));
             phi                  = material_volume / g.volume;
             // slivers below the minimum fraction carry no stress
             kinematics.empty[c] = !(state.mass[c] > 0. && phi >= minimum_volume_fraction);

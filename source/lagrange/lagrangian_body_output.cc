@@ -11,6 +11,7 @@
 #include <deal.II/numerics/vector_tools.h>
 
 #include <shism/lagrange/lagrangian_body.h>
+#include <shism/material/fracture_model.h>
 
 #include <algorithm>
 #include <iomanip>
@@ -263,7 +264,7 @@ namespace shism
     double             x_min = std::numeric_limits<double>::infinity(),
            x_max = -x_min, first = x_min;
     for (unsigned int c = 0; c < state.size(); ++c)
-      if (state.history[c * state.n_history + k] != 0.)
+      if (has_failed(state.history[c * state.n_history + k]))
         {
           ++count;
           x_min = std::min(x_min, cell_reference_centre[c][0]);

@@ -37,12 +37,12 @@ namespace shism
                         double *                       history,
                         const double                   t) const
   {
-    if (history[0] == 0. && p < -p_frac)
+    if (!has_failed(history[0]) && p < -p_frac)
       {
         history[0] = 1.;
         history[1] = t;
       }
-    if (history[0] != 0.)
+    if (has_failed(history[0]))
       {
         p = std::max(p, 0.);
         s = dealii::SymmetricTensor<2, 3>();

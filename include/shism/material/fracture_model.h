@@ -32,4 +32,18 @@ namespace shism
   };
 
   using FractureRegistry = PluginRegistry<FractureModel>;
+
+  /**
+   * Has a cell with this value of the 'failed' history failed? In a
+   * Lagrangian cell the value is 0 or 1. A remap mixes cells, and there it
+   * is the failed share of the cell's material: the cell counts as failed
+   * when most of its material has (a majority rule, like an interface at a
+   * volume fraction of 1/2). Counting any share at all would let the
+   * remap's mixing carry failure, cell by cell, through the whole target.
+   */
+  inline bool
+  has_failed(const double failed_share)
+  {
+    return failed_share >= 0.5;
+  }
 } // namespace shism

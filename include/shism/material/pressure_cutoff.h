@@ -9,8 +9,8 @@ namespace shism
   /**
    * Spall by a pressure cutoff: a cell whose pressure falls below -p_frac
    * fails for good; from then on it carries neither tension nor shear
-   * (p = max(p, 0), s = 0). History: failed (0 or 1) and the time of
-   * failure (s).
+   * (p = max(p, 0), s = 0). History: failed (0 or 1; a remapped cell's
+   * failed share, see has_failed()) and the time of failure (s).
    */
   class PressureCutoff : public FractureModel
   {
