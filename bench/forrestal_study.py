@@ -65,11 +65,19 @@ def run_shot(args, shot):
     directory = os.path.abspath(os.path.join(args.out, f"shot-{shot}"))
     os.makedirs(directory, exist_ok=True)
     start = time.time()
-    with open(directory + ".log", "w") as log:
-        status = subprocess.call([args.shism] + settings(args, directory) + [scene],
-                                 stdout=log, stderr=subprocess.STDOUT)
+    if args.collect:
+        status = None
+    else:
+        with open(directory + ".log", "w") as log:
+            status = subprocess.call([args.shism] + settings(args, directory) + [scene],
+                                     stdout=log, stderr=subprocess.STDOUT)
     wall = time.time() - start
     out = open(directory + ".log").read()
+    if args.collect:
+        # a finished run prints its summary; the wall time is the loop's
+        status = 0 if re.search(r"^residual velocity:", out, re.M) else 3
+        m = re.search(r"^wall time loop = (\S+) s", out, re.M)
+        wall = float(m.group(1)) if m else 0.
 
     verdict = re.search(r"^penetrator .*last contact at t = \S+ s: (.*)$", out, re.M)
 
@@ -85,12 +93,13 @@ def run_shot(args, shot):
         if status == 0 and verdict and not verdict.group(1).startswith("undecided") else None,
         "verdict": verdict.group(1) if verdict else "no verdict: " + out.strip()[-300:],
         "v_res_model": number(r"cavity-expansion model .* residual velocity (\S+) m/s"),
+        "v_bl_model": number(r"cavity-expansion model .* ballistic limit (\S+) m/s"),
         "cells": number(r"^cells = (\d+)"),
         "wall_s": wall,
     }
 
 
-def plot(rows, path):
+def plot(rows, results, path):
     try:
         import matplotlib
         matplotlib.use("Agg")
@@ -98,11 +107,21 @@ def plot(rows, path):
     except ImportError:
         print("matplotlib not available (apt-get install python3-matplotlib): no plot")
         return
+    rows = sorted(rows, key=lambda r: r["v_strike"])
     v = [r["v_strike"] for r in rows]
     fig, ax = plt.subplots(figsize=(6, 4.5))
     ax.plot(v, [r["v_res_measured"] for r in rows], "ko", label="measured (Forrestal et al. 1987)")
     ax.plot(v, [r["v_res_seed"] for r in rows], "bs", mfc="none", label="seed's calculation")
-    ax.plot(v, [r["v_res_model"] for r in rows], "g--", label="cavity-expansion model")
+    # the model's curve V_r = a (V_s^2 - V_bl^2)^(1/2), a = e^(-kappa), from
+    # the V_bl and V_r a run printed
+    model = [r for r in results if r["v_bl_model"] and r["v_res_model"]]
+    if model:
+        r = max(model, key=lambda r: r["v_strike"])
+        v_bl = r["v_bl_model"]
+        a = r["v_res_model"] / (r["v_strike"] ** 2 - v_bl ** 2) ** 0.5
+        curve = [v_bl + k * (1250 - v_bl) / 200 for k in range(201)]
+        ax.plot(curve, [a * max(c * c - v_bl * v_bl, 0.) ** 0.5 for c in curve], "g--",
+                label="cavity-expansion model")
     done = [r for r in rows if r["v_res_shism"] != ""]
     ax.plot([r["v_strike"] for r in done], [r["v_res_shism"] for r in done], "r^",
             label="shism")
@@ -127,10 +146,12 @@ def main():
     p.add_argument("--shots", default="1829,1840,1831,1820,1819,2048")
     p.add_argument("--set", action="append", help="further --set of every run")
     p.add_argument("--out", default=os.path.join(ROOT, "output", "forrestal-study"))
+    p.add_argument("--collect", action="store_true",
+                   help="do not run: read the logs of an earlier study in --out")
     p.add_argument("--validation",
                    default=os.path.join(ROOT, "..", "shared", "validation", "forrestal.md"))
     args = p.parse_args()
-    if not os.access(args.shism, os.X_OK):
+    if not args.collect and not os.access(args.shism, os.X_OK):
         sys.exit(f"{args.shism}: no shism executable (build first: bash .ci/scene)")
     table = validation_table(args.validation)
     shots = args.shots.split(",")
@@ -171,7 +192,7 @@ def main():
         mae_seed = sum(abs(r["v_res_seed"] - r["v_res_measured"]) for r in both) / len(both)
         print(f"mean absolute error over {len(both)} shots: shism {mae:.1f} m/s, "
               f"seed {mae_seed:.1f} m/s")
-    plot(rows, os.path.join(args.out, "forrestal.png"))
+    plot(rows, results, os.path.join(args.out, "forrestal.png"))
 
 
 if __name__ == "__main__":
