@@ -317,6 +317,10 @@ stability_test(taylor_bar_eulerian_plastic_flow ${CMAKE_SOURCE_DIR}/prm/ale/tayl
 # spall and void opening, repeated, in a remapped (Eulerian) target
 stability_test(spall_ale ${STABILITY}/spall-ale.prm
   --max-energy-error 1e-12 --expect-output "failed cells of plate = [1-9]")
+# a crushed tip at breakout: shot 2048 at the Forrestal resolution, the tip
+# 2.3 mm past the back face (the rod's hourglass coefficient 0.1 failed here)
+stability_test(shism_crushed_tip ${STABILITY}/shism-crushed-tip.prm
+  --iterative --max-energy-error 1e-10 --min-plastic-strain rod 0.5)
 stability_test(shism_band_wider_than_mesh ${STABILITY}/shism-band-wider-than-mesh.prm
   --iterative --max-energy-error 1e-10
   --expect-output "covering every interior node .warning: 'Band width' is wider than the mesh")
