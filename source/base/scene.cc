@@ -594,15 +594,12 @@ namespace shism
         for (unsigned int d = 0; d < dim; ++d)
           post << " [" << box[d].first << ", " << box[d].second << "]";
         post << " m\n";
-        const std::string plastic = body->plastic_strain_summary();
-        if (!plastic.empty())
-          post << plastic << '\n';
-        const std::string failure = body->failure_summary();
-        if (!failure.empty())
-          post << failure << '\n';
-        const std::string material = body->material_summary();
-        if (!material.empty())
-          post << material << '\n';
+        for (const std::string &line : {body->plastic_strain_summary(),
+                                        body->erosion_summary(),
+                                        body->failure_summary(),
+                                        body->material_summary()})
+          if (!line.empty())
+            post << line << '\n';
         if (body->remapped())
           {
             const auto offset = body->tracking_offset(t);

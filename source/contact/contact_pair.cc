@@ -242,11 +242,42 @@ namespace shism
                                   "the master and the slave are the same body",
                                   "another body (self contact is not supported)");
 
+    gather_surfaces();
+  }
+
+  template <int dim>
+  void
+  ContactPair<dim>::gather_surfaces()
+  {
+    // the accumulated sliding distance of the points that stay
+    auto key = [](const unsigned int side, const Point<dim> &r) {
+      std::array<double, dim> a;
+      for (unsigned int d = 0; d < dim; ++d)
+        a[d] = r[d];
+      return std::make_pair(side, a);
+    };
+    std::map<std::pair<unsigned int, std::array<double, dim>>, double> slip;
+    for (const unsigned int side : {0u, 1u})
+      for (unsigned int p = 0; p < surfaces[side].points.size(); ++p)
+        {
+          slip[key(side, surfaces[side].point_reference[p])] =
+            point_slip[(side == 0 ? 0 : surfaces[0].points.size()) + p];
+        }
     std::array<SurfaceExtract<dim>, 2> local;
     for (const unsigned int side : {0u, 1u})
       if (bodies[side])
-        local[side] = bodies[side]->extract_surface(boundary_ids[side]);
+        {
+          local[side]        = bodies[side]->extract_surface(boundary_ids[side]);
+          eroded_cells[side] = bodies[side]->n_eroded_cells();
+        }
     gather_topology(local);
+    for (const unsigned int side : {0u, 1u})
+      for (unsigned int p = 0; p < surfaces[side].points.size(); ++p)
+        {
+          const auto it = slip.find(key(side, surfaces[side].point_reference[p]));
+          if (it != slip.end())
+            point_slip[(side == 0 ? 0 : surfaces[0].points.size()) + p] = it->second;
+        }
   }
 
   template <int dim>
@@ -810,6 +841,13 @@ namespace shism
   void
   ContactPair<dim>::enforce(const double t, const double dt, const double step_ratio)
   {
+    // a body that eroded has a new surface
+    for (const unsigned int side : {0u, 1u})
+      if (bodies[side] && bodies[side]->n_eroded_cells() != eroded_cells[side])
+        {
+          gather_surfaces();
+          break;
+        }
     gather_state();
     const std::vector<double> v_start = v;
     const unsigned int        n0      = surfaces[0].points.size();

@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <map>
+#include <numeric>
 #include <sstream>
 
 namespace shism
@@ -215,16 +217,30 @@ namespace shism
               "the same refinement of both bodies along the contact surface (Mesh/Global "
               "refinement, Local refinement)");
           }
-        partner_dofs.push_back(n->local_dofs);
+        partners.push_back({n->local_dofs, n->local_dofs, 0.});
+        first_partner.push_back(n->id);
       }
     if (const auto *tip = partner(Point<dim>()))
       tip_dofs = tip->local_dofs;
+    if (penetrator->erodes())
+      {
+        // the hole's nodes in order from the tip, for follow_erosion()
+        const auto chain = surface_chain();
+        hole_order.resize(partners.size());
+        std::iota(hole_order.begin(), hole_order.end(), 0);
+        std::sort(hole_order.begin(), hole_order.end(), [&](unsigned int i, unsigned int j) {
+          return chain.position.at(first_partner[i]) < chain.position.at(first_partner[j]);
+        });
+      }
     const auto &rod_position = penetrator->current_position();
     target->set_prescribed_node_motion(
       [this, &rod_position](double, std::vector<Point<dim>> &positions) {
+        if (penetrator->n_eroded_cells() != eroded_cells)
+          follow_erosion();
         for (unsigned int i = 0; i < positions.size(); ++i)
           for (unsigned int d = 0; d < dim; ++d)
-            positions[i][d] = rod_position.local_element(partner_dofs[i][d]);
+            positions[i][d] = (1. - partners[i].w) * rod_position.local_element(partners[i].a[d]) +
+                              partners[i].w * rod_position.local_element(partners[i].b[d]);
       });
 
     if (Utilities::MPI::this_mpi_process(MPI_COMM_WORLD) == 0)
@@ -234,6 +250,102 @@ namespace shism
       }
     target_initial_mass = target->ledger().mass;
     observe(0., true);
+  }
+
+  template <int dim>
+  typename ShismCoupling<dim>::SurfaceChain
+  ShismCoupling<dim>::surface_chain() const
+  {
+    SurfaceChain out;
+    out.surface        = penetrator->extract_surface({PerforationGeometry::contact_id});
+    const auto &surface = out.surface;
+    std::map<types::global_dof_index, std::vector<types::global_dof_index>> next;
+    for (const auto &f : surface.faces)
+      {
+        next[f.vertex_ids[0]].push_back(f.vertex_ids[1]);
+        next[f.vertex_ids[1]].push_back(f.vertex_ids[0]);
+      }
+    std::map<types::global_dof_index, const typename SurfaceExtract<dim>::Node *> node;
+    for (const auto &n : surface.nodes)
+      node[n.id] = &n;
+    const double axis = 1e-9 * geometry.rod_length();
+    const typename SurfaceExtract<dim>::Node *start = nullptr;
+    for (const auto &[id, neighbours] : next)
+      if (neighbours.size() == 1 && std::abs(node[id]->reference[0]) < axis &&
+          (!start || node[id]->reference[1] < start->reference[1]))
+        start = node[id];
+    AssertThrow(start, ExcMessage("the penetrator's surface has no end on the axis"));
+    auto &chain = out.nodes, &arc = out.arc;
+    auto &position_in_chain = out.position;
+    chain             = {start};
+    arc               = {0.};
+    position_in_chain = {{start->id, 0}};
+    for (types::global_dof_index previous = start->id, here = start->id;;)
+      {
+        types::global_dof_index following = numbers::invalid_dof_index;
+        for (const auto n : next[here])
+          if (n != previous && !position_in_chain.count(n))
+            following = n;
+        if (following == numbers::invalid_dof_index)
+          break;
+        position_in_chain[following] = chain.size();
+        arc.push_back(arc.back() + node[following]->reference.distance(chain.back()->reference));
+        chain.push_back(node[following]);
+        previous = here;
+        here     = following;
+      }
+    return out;
+  }
+
+  template <int dim>
+  void
+  ShismCoupling<dim>::follow_erosion()
+  {
+    eroded_cells     = penetrator->n_eroded_cells();
+    const auto chain = surface_chain();
+    const auto &arc  = chain.arc;
+    tip_dofs         = chain.nodes[0]->local_dofs;
+
+    // The target's nodes along the hole keep partners that are still on
+    // the surface; those in between (and before the first, from the tip)
+    // spread evenly in arc length over the surface between their kept
+    // neighbours.
+    const unsigned int n = partners.size();
+    std::vector<int>   kept(n, -1);
+    for (unsigned int i = 0; i < n; ++i)
+      if (const auto it = chain.position.find(first_partner[i]); it != chain.position.end())
+        kept[i] = it->second;
+    auto place = [&](const unsigned int i, const double s) {
+      const unsigned int k =
+        std::min<unsigned int>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin(),
+                               arc.size() - 1);
+      const unsigned int a = k == 0 ? 0 : k - 1;
+      const double       length = arc[k] - arc[a];
+      partners[i]             = {chain.nodes[a]->local_dofs,
+                     chain.nodes[k]->local_dofs,
+                     length > 0. ? std::clamp((s - arc[a]) / length, 0., 1.) : 0.};
+    };
+    unsigned int run = 0; // nodes waiting for the next kept node
+    double       s0  = 0.;
+    for (unsigned int r = 0; r < n; ++r)
+      {
+        const unsigned int i = hole_order[r];
+        if (kept[i] < 0)
+          {
+            ++run;
+            continue;
+          }
+        const double s1 = arc[kept[i]];
+        // from the tip the first waiting node sits on the axis
+        const bool   from_tip = r == run;
+        for (unsigned int q = 0; q < run; ++q)
+          place(hole_order[r - run + q],
+                from_tip ? s0 + (s1 - s0) * q / run : s0 + (s1 - s0) * (q + 1) / (run + 1));
+        place(i, s1);
+        s0  = s1;
+        run = 0;
+      }
+    AssertThrow(run == 0, ExcMessage("the target's hole has nodes past the penetrator's surface"));
   }
 
   template <int dim>

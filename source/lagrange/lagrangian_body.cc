@@ -91,6 +91,23 @@ namespace shism
                       Patterns::Double(0.),
                       "Mass-proportional velocity damping alpha, 1/s, >= 0 "
                       "(dynamic relaxation to a static state); 0 = off.");
+    prm.declare_entry("Erosion strain",
+                      "0",
+                      Patterns::Double(0.),
+                      "A cell whose equivalent plastic strain reaches this leaves the "
+                      "body (erosion, Johnson & Stryk, Int. J. Impact Eng. 5 (1987) "
+                      "411-421): its mass, momentum and energy are booked out (the "
+                      "outflow columns of the history) and the faces it exposes join the "
+                      "body's contact surfaces. A numerical device for a crushed "
+                      "penetrator, not a material property. 0 = off; a Lagrangian body "
+                      "on one MPI rank, without hanging nodes.");
+    prm.declare_entry("Erosion angle",
+                      "0",
+                      Patterns::Double(0., 90.),
+                      "With erosion (2D): a node of the body's surface whose interior "
+                      "angle falls below this, in degrees, takes its cells along: a spike "
+                      "left by eroded cells that neither the body's cells nor a conforming "
+                      "mesh around it (a SHISM target) can follow. 0 = off.");
     prm.leave_subsection();
     prm.enter_subsection("ALE");
     prm.declare_entry("Mesh motion",
@@ -244,6 +261,8 @@ namespace shism
     quadratic_viscosity   = prm.get_double("Quadratic viscosity");
     hourglass_coefficient = prm.get_double("Hourglass coefficient");
     damping               = prm.get_double("Damping");
+    erosion_strain        = prm.get_double("Erosion strain");
+    erosion_angle         = prm.get_double("Erosion angle") * M_PI / 180.;
     prm.leave_subsection();
     prm.enter_subsection("ALE");
     eulerian       = prm.get("Mesh motion") != "lagrangian";
@@ -321,6 +340,7 @@ namespace shism
                                   "Mesh motion",
                                   "the Eulerian remap runs on one MPI rank so far",
                                   "lagrangian, or eulerian on one rank");
+    check_erosion();
   }
 
   template <int dim>
@@ -526,6 +546,7 @@ namespace shism
     if (deposit_energy > 0.)
       deposit_initial_energy();
     material->initialize(state);
+    setup_erosion();
     if (eulerian)
       {
         remap_topology = RemapTopology<dim>::build(dof_handler, partitioner);
@@ -856,11 +877,11 @@ namespace shism
 
         CellGeometry<dim> g;
         compute_geometry<axisymmetric>(x, g);
-        // An empty cell of a body with void carries nothing: its shape
+        // An empty cell (void, or eroded) carries nothing: its shape
         // matters only to the swept faces of the remap, which stops the run
         // if material would enter it inverted. (A SHISM target's void cell at
         // the rod's tip folds when the tip is crushed after breakout.)
-        const bool empty = has_void && !(state.mass[c] > 0.);
+        const bool empty = !(state.mass[c] > 0.);
         if (!(g.min_corner_jacobian > 0.) && !empty)
           {
             Point<dim> centre;
@@ -900,6 +921,8 @@ namespace shism
             state.volume[c]  = g.volume;
             state.density[c] = state.mass[c] / g.volume;
           }
+        if (empty && !has_void) // eroded: carries nothing
+          continue;
         double sum_sq    = 0.;
         for (unsigned int k = 0; k < n_vertices; ++k)
           {
@@ -975,7 +998,7 @@ namespace shism
     double       dt_min        = 1e300;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
-        if (has_void && kinematics.empty[c])
+        if (kinematics.is_empty(c))
           {
             // void (or a sliver without stress): no corner forces, no time
             // step; its values are moot
@@ -1288,6 +1311,7 @@ namespace shism
           }
         throw SimulationFailure(detail);
       }
+    erode();
   }
 
   template <int dim>
@@ -1354,15 +1378,24 @@ namespace shism
       out.nodes.push_back(node);
     };
 
+    // erosion (one rank, no hanging nodes): eroded cells are not part of
+    // the body, and the faces they expose join the surface
+    auto is_eroded = [&](const auto &c) {
+      return n_eroded > 0 && eroded[cell_of_active_index[c->active_cell_index()]];
+    };
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         if (!cell->is_locally_owned() && !cell->is_ghost())
           continue;
+        if (is_eroded(cell))
+          continue;
         cell->get_dof_indices(dof_indices);
         for (const unsigned int f : cell->face_indices())
           {
-            if (!cell->face(f)->at_boundary() ||
-                ids.count(cell->face(f)->boundary_id()) == 0)
+            const bool on_surface = cell->face(f)->at_boundary() ?
+                                      ids.count(cell->face(f)->boundary_id()) > 0 :
+                                      is_eroded(cell->neighbor(f));
+            if (!on_surface)
               continue;
             typename Extract::Face face;
             for (unsigned int k = 0; k < Extract::n_face_vertices; ++k)
@@ -1465,7 +1498,7 @@ namespace shism
       {
         l.internal += state.mass[c] * state.specific_internal_energy[c];
         l.mass += state.mass[c];
-        if (has_void && !(state.mass[c] > 0.))
+        if (!(state.mass[c] > 0.))
           continue; // the quality of the cells with material
         double x[n_vertices][dim];
         gather(c, position, x);

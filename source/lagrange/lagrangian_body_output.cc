@@ -333,6 +333,8 @@ namespace shism
               }
             continue;
           }
+        if (!(state.mass[c] > 0.))
+          continue; // eroded
         for (unsigned int k = 0; k < n_vertices; ++k)
           for (unsigned int d = 0; d < dim; ++d)
             {

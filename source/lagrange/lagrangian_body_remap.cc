@@ -40,8 +40,18 @@ namespace shism
                                    prescribed_displacement->value(prescribed_references[i], d);
               }
             for (unsigned int i = 0; i < placed.size(); ++i)
-              for (unsigned int d = 0; d < dim; ++d)
-                target.local_element(prescribed_node_dofs[i][d]) = placed[i][d];
+              {
+                Tensor<1, dim> step;
+                for (unsigned int d = 0; d < dim; ++d)
+                  step[d] = placed[i][d] - position.local_element(prescribed_node_dofs[i][d]);
+                const double length = step.norm();
+                for (unsigned int d = 0; d < dim; ++d)
+                  target.local_element(prescribed_node_dofs[i][d]) =
+                    length <= prescribed_step_limit[i] ?
+                      placed[i][d] :
+                      position.local_element(prescribed_node_dofs[i][d]) +
+                        prescribed_step_limit[i] / length * step[d];
+              }
           }
         target.update_ghost_values();
         smoother->smooth(target, 1e-8);
@@ -360,11 +370,26 @@ namespace shism
                 }
             }
         }
+    // a prescribed node moves at most a quarter of its smallest cell per
+    // remap (the swept faces of the remap reach the neighbours only): its
+    // partner may jump (an eroded penetrator's surface)
+    std::map<unsigned int, double> smallest_cell;
+    for (const auto &cell : dof_handler.active_cell_iterators())
+      if (cell->is_locally_owned() || cell->is_ghost())
+        for (const unsigned int v : cell->vertex_indices())
+          if (prescribed.count(cell->vertex_index(v)))
+            {
+              auto [it, fresh] = smallest_cell.emplace(cell->vertex_index(v),
+                                                       cell->minimum_vertex_distance());
+              if (!fresh)
+                it->second = std::min(it->second, cell->minimum_vertex_distance());
+            }
     for (const auto &[index, node] : prescribed)
       if (!hanging_node_constraints.is_constrained(part.local_to_global(node.first[0])))
         {
           prescribed_node_dofs.push_back(node.first);
           prescribed_references.push_back(node.second);
+          prescribed_step_limit.push_back(0.25 * smallest_cell.at(index));
         }
     // the band: within band_width of a Lagrangian or prescribed node
     // (reference positions). Its nodes on the rest of the mesh boundary stay

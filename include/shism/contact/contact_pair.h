@@ -121,6 +121,10 @@ namespace shism
       bool         converged = true;
     };
 
+    /// Extract both bodies' surfaces and gather them (at set-up, and again
+    /// when a body has eroded).
+    void
+    gather_surfaces();
     void
     gather_topology(const std::array<SurfaceExtract<dim>, 2> &local);
     void
@@ -156,6 +160,8 @@ namespace shism
     std::unique_ptr<RigidWall<dim>> wall;
 
     LagrangianBody<dim> *bodies[2] = {nullptr, nullptr};
+    /// the bodies' eroded cells when their surfaces were gathered
+    unsigned int eroded_cells[2] = {0, 0};
 
     // the gathered contact nodes (both sides), replicated on every rank
     std::vector<unsigned char> node_side;

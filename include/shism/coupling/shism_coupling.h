@@ -9,6 +9,7 @@
 
 #include <array>
 #include <fstream>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +24,8 @@ namespace shism
    * contact surface its partner: the penetrator node at the same reference
    * position. At each remap the target's contact-surface nodes (its
    * `Prescribed boundary ids`) go to their partners' current positions.
+   * When the penetrator erodes (Numerics/Erosion strain), the target nodes
+   * whose partners left spread over the surface the erosion exposed.
    * The contact pair of the scene keeps the target's material out of the
    * penetrator in between; the target's Eulerian far field tracks the
    * penetrator's centre of mass (`ALE/Tracking`).
@@ -72,6 +75,33 @@ namespace shism
     description() const;
 
   private:
+    /// A point of the penetrator's surface: (1 - w) x_a + w x_b.
+    struct Partner
+    {
+      std::array<unsigned int, dim> a{}, b{};
+      double                        w = 0.;
+    };
+
+    /// The penetrator's contact surface (with the faces erosion exposed)
+    /// as a chain of nodes from the tip end of the axis, with the
+    /// reference arc length at each and each node's place in the chain
+    /// (one rank, no hanging nodes: a face vertex is a node).
+    struct SurfaceChain
+    {
+      SurfaceExtract<dim>                                     surface;
+      std::vector<const typename SurfaceExtract<dim>::Node *> nodes;
+      std::vector<double>                                     arc;
+      std::map<dealii::types::global_dof_index, unsigned int> position;
+    };
+
+    SurfaceChain
+    surface_chain() const;
+
+    /// After the penetrator has eroded: the partners that left go to the
+    /// surface it exposed, and the tip to its new node on the axis.
+    void
+    follow_erosion();
+
     /// Axial velocity of the penetrator's centre of mass, m/s, positive
     /// into the plate (-y).
     double
@@ -104,8 +134,13 @@ namespace shism
     LagrangianBody<dim> *       penetrator = nullptr;
     LagrangianBody<dim> *       target     = nullptr;
     const ContactPair<dim> *    contact    = nullptr;
-    /// per prescribed node of the target: the penetrator's local dofs
-    std::vector<std::array<unsigned int, dim>> partner_dofs;
+    /// per prescribed node of the target: its partner, and the x dof of
+    /// the penetrator's node it started at
+    std::vector<Partner>                         partners;
+    std::vector<dealii::types::global_dof_index> first_partner;
+    unsigned int                                 eroded_cells = 0;
+    /// the prescribed nodes in order along the hole from the tip
+    std::vector<unsigned int>                    hole_order;
     std::array<unsigned int, dim>              tip_dofs{};
     double                                     last_contact_time = -1.;
     /// (time, axial velocity) of the history rows

@@ -100,7 +100,8 @@ namespace shism
     std::set<dealii::types::boundary_id>
     boundary_ids() const;
 
-    /// This rank's share of the boundary with the given ids (for contact).
+    /// This rank's share of the boundary with the given ids (for contact),
+    /// and of the faces that eroded cells have exposed.
     SurfaceExtract<dim>
     extract_surface(const std::set<dealii::types::boundary_id> &ids) const;
 
@@ -204,6 +205,26 @@ namespace shism
     /// material, or "" if the material has no plastic strain.
     std::string
     plastic_strain_summary() const;
+
+    /// The summary line of the erosion ("" if off): eroded cells, their
+    /// mass.
+    std::string
+    erosion_summary() const;
+
+    /// The number of cells eroded so far: the body's surface (for contact,
+    /// and a SHISM penetrator's partners) changes whenever it grows.
+    unsigned int
+    n_eroded_cells() const
+    {
+      return n_eroded;
+    }
+
+    /// Erosion on (Numerics/Erosion strain > 0)?
+    bool
+    erodes() const
+    {
+      return erosion_strain > 0.;
+    }
 
     /// Bounding box of the current configuration: (min, max) per direction.
     std::array<std::pair<double, double>, dim>
@@ -413,6 +434,23 @@ namespace shism
     void
     eulerian_positions(double t, VectorType &target) const;
 
+    /// Erosion (Numerics/Erosion strain), after the step's second kick:
+    /// cells whose plastic strain has reached the limit leave the body with
+    /// their mass, momentum and energy booked out; then the forces without
+    /// them (lagrangian_body_erosion.cc).
+    void
+    erode();
+    /// The erosion's checks of the parameters (at construction) and its
+    /// set-up checks and tables.
+    void
+    check_erosion() const;
+    void
+    setup_erosion();
+    /// Cells at the spikes of the surface (interior angle below the
+    /// erosion angle), live ones only, in 2D.
+    std::vector<unsigned int>
+    cells_at_spikes() const;
+
     void
     deposit_initial_energy();
     void
@@ -449,6 +487,8 @@ namespace shism
     /// the prescribed nodes: reference positions and local dofs
     std::vector<dealii::Point<dim>>                 prescribed_references;
     std::vector<std::array<unsigned int, dim>>      prescribed_node_dofs;
+    /// the farthest a prescribed node moves in one remap, m
+    std::vector<double>                             prescribed_step_limit;
     PrescribedNodeMotion                            prescribed_motion;
     double                    band_width       = 0.;
     /// the band reaches every interior node: no Eulerian far field is left
@@ -483,6 +523,16 @@ namespace shism
     /// history, or state.n_history if the material has none of that name
     unsigned int
     history_index(const std::string &name) const;
+    /// Numerics/Erosion strain (0 = off), the plastic-strain history
+    /// variable, the eroded cells and their count and mass
+    double                  erosion_strain         = 0.;
+    double                  erosion_angle          = 0.; ///< radians
+    unsigned int            plastic_strain_history = 0;
+    std::vector<char>       eroded;
+    unsigned int            n_eroded    = 0;
+    double                  eroded_mass = 0.;
+    /// active cell index -> owned cell number (-1: not owned)
+    std::vector<int>        cell_of_active_index;
     double deposit_energy;
     double deposit_radius;
     std::unique_ptr<dealii::FunctionParser<dim>> deposit_distance;
