@@ -52,6 +52,14 @@ namespace shism
                       "has acted or its axial velocity has changed by less than 0.1 % "
                       "(debris may keep touching it), s; its residual velocity is then "
                       "the axial velocity of its centre of mass.");
+    prm.declare_entry("Debris window",
+                      "50e-6",
+                      Patterns::Double(0.),
+                      "Once the penetrator's rear end is past the plate's back face it has "
+                      "left the plate; debris that still touches it moves with it if its "
+                      "mean axial velocity over the last two such windows differs by less "
+                      "than 1 %, and the residual velocity is then the mean over the last "
+                      "window, s.");
     prm.enter_subsection("Geometry");
     PerforationGeometry::declare_parameters(prm);
     prm.leave_subsection();
@@ -85,6 +93,7 @@ namespace shism
     penetrator_name = prm.get("Penetrator");
     target_name     = prm.get("Target");
     separation_time = prm.get_double("Separation time");
+    debris_window   = prm.get_double("Debris window");
     prm.enter_subsection("Analytic model");
     model_yield_stress   = prm.get_double("Yield stress");
     model_youngs_modulus = prm.get_double("Young's modulus");
@@ -319,11 +328,11 @@ namespace shism
       const unsigned int k =
         std::min<unsigned int>(std::upper_bound(arc.begin(), arc.end(), s) - arc.begin(),
                                arc.size() - 1);
-      const unsigned int a = k == 0 ? 0 : k - 1;
+      const unsigned int a      = k == 0 ? 0 : k - 1;
       const double       length = arc[k] - arc[a];
-      partners[i]             = {chain.nodes[a]->local_dofs,
-                     chain.nodes[k]->local_dofs,
-                     length > 0. ? std::clamp((s - arc[a]) / length, 0., 1.) : 0.};
+      partners[i]               = {chain.nodes[a]->local_dofs,
+                                   chain.nodes[k]->local_dofs,
+                                   length > 0. ? std::clamp((s - arc[a]) / length, 0., 1.) : 0.};
     };
     unsigned int run = 0; // nodes waiting for the next kept node
     double       s0  = 0.;
@@ -398,7 +407,26 @@ namespace shism
       if (time <= t - separation_time)
         v_before = speed;
     const bool steady = t >= separation_time && std::abs(v - v_before) <= 1e-3 * std::abs(v);
-    const bool free   = t - last_contact_time >= separation_time || steady;
+    // out of the plate, with debris that no longer slows it: the means of
+    // the last two debris windows
+    auto mean = [&](const double from, const double to) {
+      double sum = 0.;
+      int    n   = 0;
+      for (const auto &[time, speed] : velocity_history)
+        if (time > from && time <= to)
+          {
+            sum += speed;
+            ++n;
+          }
+      return n > 0 ? sum / n : 0.;
+    };
+    const double last_mean = mean(t - debris_window, t);
+    const bool   out       = tip_y + geometry.rod_length() < geometry.plate_back();
+    const bool   with_debris =
+      out && !(t - last_contact_time >= separation_time || steady) &&
+      t >= 2. * debris_window && last_mean > 0. &&
+      std::abs(last_mean - mean(t - 2. * debris_window, t - debris_window)) <= 1e-2 * last_mean;
+    const bool free = t - last_contact_time >= separation_time || steady || with_debris;
     std::ostringstream s;
     s << std::setprecision(6);
     const char *verdict = v <= 0.              ? "stopped (not perforated)" :
@@ -430,7 +458,12 @@ namespace shism
     s << "cavity-expansion model (rigid rod, beta = " << model_inertia_factor
       << ", mu = " << model_friction << "): ballistic limit " << model.ballistic_limit()
       << " m/s, residual velocity " << model.residual_velocity(striking_velocity) << " m/s\n";
-    s << "residual velocity: " << (through && free && v > 0. ? v : 0.) << " m/s";
+    if (with_debris)
+      s << "penetrator " << penetrator_name << " has left the plate with debris on it: "
+        << "mean axial velocity over the last " << debris_window << " s " << last_mean
+        << " m/s\n";
+    const double residual = with_debris ? last_mean : v;
+    s << "residual velocity: " << (through && free && residual > 0. ? residual : 0.) << " m/s";
     return s.str();
   }
 

@@ -123,6 +123,7 @@ namespace shism
     const ParameterContext context;
     std::string            penetrator_name, target_name;
     double                 separation_time   = 0.;
+    double                 debris_window     = 0.;
     double                 striking_velocity = 0.;
     bool                   reverse_ballistic = false;
     // the analytic model's target (SHISM/Analytic model)
