@@ -8,7 +8,8 @@
 #
 # Long rows:
 #   hypervelocity   the Forrestal geometry at 2500 and 4000 m/s (coarse
-#                   cells of tests/prm/shism-coarse.prm, 12 us)
+#                   cells of tests/prm/shism-coarse.prm, 12 us), the rod
+#                   eroded as in prm/stability/shism-eroded-tip.prm
 #   ballistic-limit shot 1829's scene 5 m/s below and above V_BL (default
 #                   the level-0 estimate, V_BL=220), at levels 0 and 1; the
 #                   verdicts must agree between the levels
@@ -33,6 +34,7 @@ for row in $ROWS; do
       for v in 2500 4000; do
         log=$out/hypervelocity-$v.log
         "$SHISM" tests/prm/shism-coarse.prm --set "SHISM/Striking velocity=$v" \
+          --set "Body rod/Numerics/Erosion strain=1" --set "Body rod/Numerics/Erosion angle=45" \
           --set "Output/Directory=$out/hypervelocity-$v" > "$log" 2>&1
         echo "hypervelocity $v m/s (status $?): $(verdict "$log")"
       done ;;
