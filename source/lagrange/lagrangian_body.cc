@@ -1378,11 +1378,8 @@ namespace shism
       out.nodes.push_back(node);
     };
 
-    // erosion (one rank, no hanging nodes): eroded cells are not part of
-    // the body, and the faces they expose join the surface
-    auto is_eroded = [&](const auto &c) {
-      return n_eroded > 0 && eroded[cell_of_active_index[c->active_cell_index()]];
-    };
+    // erosion: eroded cells are not part of the body, and the faces they
+    // expose join the surface
     for (const auto &cell : dof_handler.active_cell_iterators())
       {
         if (!cell->is_locally_owned() && !cell->is_ghost())
@@ -1394,7 +1391,7 @@ namespace shism
           {
             const bool on_surface = cell->face(f)->at_boundary() ?
                                       ids.count(cell->face(f)->boundary_id()) > 0 :
-                                      is_eroded(cell->neighbor(f));
+                                      exposed_by_erosion(cell, f);
             if (!on_surface)
               continue;
             typename Extract::Face face;

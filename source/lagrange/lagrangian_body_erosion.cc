@@ -137,6 +137,23 @@ namespace shism
   }
 
   template <int dim>
+  bool
+  LagrangianBody<dim>::is_eroded(
+    const typename DoFHandler<dim>::active_cell_iterator &cell) const
+  {
+    return erosion_strain > 0. && eroded[cell_of_active_index[cell->active_cell_index()]];
+  }
+
+  template <int dim>
+  bool
+  LagrangianBody<dim>::exposed_by_erosion(
+    const typename DoFHandler<dim>::active_cell_iterator &cell,
+    const unsigned int                                    f) const
+  {
+    return !cell->face(f)->at_boundary() && is_eroded(cell->neighbor(f));
+  }
+
+  template <int dim>
   std::vector<unsigned int>
   LagrangianBody<dim>::cells_at_spikes() const
   {
@@ -159,9 +176,7 @@ namespace shism
               cells_of_node[cell_dofs[(here * n_vertices + v) * dim]].push_back(here);
             for (const unsigned int f : cell->face_indices())
               {
-                const bool surface =
-                  cell->face(f)->at_boundary() ||
-                  eroded[cell_of_active_index[cell->neighbor(f)->active_cell_index()]];
+                const bool surface = cell->face(f)->at_boundary() || exposed_by_erosion(cell, f);
                 if (!surface)
                   continue;
                 unsigned int a = GeometryInfo<dim>::face_to_cell_vertices(f, 0),

@@ -446,6 +446,13 @@ namespace shism
     check_erosion() const;
     void
     setup_erosion();
+    /// Has `cell` (owned; one rank) eroded? Is face f of it an interior
+    /// face that erosion has exposed (its neighbour eroded)?
+    bool
+    is_eroded(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell) const;
+    bool
+    exposed_by_erosion(const typename dealii::DoFHandler<dim>::active_cell_iterator &cell,
+                       unsigned int                                               f) const;
     /// Cells at the spikes of the surface (interior angle below the
     /// erosion angle), live ones only, in 2D.
     std::vector<unsigned int>
