@@ -158,23 +158,33 @@ namespace shism
   std::vector<Tensor<1, dim>>
   CellRemap<dim>::gradients(const std::vector<double> &u,
                             const bool                 limited,
-                            const bool                 masked) const
+                            const Fit                  fit) const
   {
     const unsigned int          n_cells = cell_old.size();
+    const bool                  masked  = fit == Fit::carrier;
     std::vector<Tensor<1, dim>> grad(n_cells);
+    // the cells left out (most of a SHISM target's mesh is void)
+    std::vector<char> fitted(n_cells, 1);
+    if (fit == Fit::carrier)
+      for (unsigned int c = 0; c < n_cells; ++c)
+        fitted[c] = carrier_old[c] > 0.;
+    else if (fit == Fit::interface)
+      for (unsigned int c = 0; c < n_cells; ++c)
+        fitted[c] = u[c] > pure_fraction && u[c] < 1. - pure_fraction;
     // a void neighbour holds no value: it enters the fit as the cell's own
     // value and the limiter's range not at all
     auto value = [&](const unsigned int n, const unsigned int c) {
       return masked && !(carrier_old[n] > 0.) ? u[c] : u[n];
     };
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        // least squares over the vertex neighbours: exact for linear fields
-        Tensor<1, dim> b;
-        for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
-          b += (value(neighbour[j], c) - u[c]) * neighbour_offset[j];
-        grad[c] = least_squares_inverse[c] * b;
-      }
+      if (fitted[c])
+        {
+          // least squares over the vertex neighbours: exact for linear fields
+          Tensor<1, dim> b;
+          for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
+            b += (value(neighbour[j], c) - u[c]) * neighbour_offset[j];
+          grad[c] = least_squares_inverse[c] * b;
+        }
     if (!limited)
       return grad;
     // Barth-Jespersen: the reconstruction at the cell's vertices stays
@@ -185,24 +195,25 @@ namespace shism
     // range); widening the range there to the neighbours' extrapolations
     // made undershoots in the cyclic tests, so boundedness is kept instead.
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        double lo = u[c], hi = u[c];
-        for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
-          {
-            lo = std::min(lo, value(neighbour[j], c));
-            hi = std::max(hi, value(neighbour[j], c));
-          }
-        double phi = 1.;
-        for (const Tensor<1, dim> &offset : vertex_offset[c])
-          {
-            const double delta = grad[c] * offset;
-            if (delta > 0.)
-              phi = std::min(phi, (hi - u[c]) / delta);
-            else if (delta < 0.)
-              phi = std::min(phi, (lo - u[c]) / delta);
-          }
-        grad[c] *= std::max(phi, 0.);
-      }
+      if (fitted[c])
+        {
+          double lo = u[c], hi = u[c];
+          for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
+            {
+              lo = std::min(lo, value(neighbour[j], c));
+              hi = std::max(hi, value(neighbour[j], c));
+            }
+          double phi = 1.;
+          for (const Tensor<1, dim> &offset : vertex_offset[c])
+            {
+              const double delta = grad[c] * offset;
+              if (delta > 0.)
+                phi = std::min(phi, (hi - u[c]) / delta);
+              else if (delta < 0.)
+                phi = std::min(phi, (lo - u[c]) / delta);
+            }
+          grad[c] *= std::max(phi, 0.);
+        }
     return grad;
   }
 
@@ -215,7 +226,7 @@ namespace shism
     const auto         grad =
       reconstruction == Reconstruction::first_order ?
         std::vector<Tensor<1, dim>>(n_cells) :
-        gradients(u, reconstruction == Reconstruction::limited_linear);
+        gradients(u, reconstruction == Reconstruction::limited_linear, Fit::all);
     std::vector<double> flux(topology.faces.size(), 0.);
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
@@ -264,14 +275,14 @@ namespace shism
   {
     const unsigned int n_cells = cell_old.size();
     const unsigned int n_faces = topology.faces.size();
-    constexpr double   pure    = 1e-12; // |phi - 0 or 1| below this: pure
+    constexpr double   pure    = pure_fraction;
     mixed.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       mixed[c] = phi[c] < 1. - 1e-6;
     // First the donor-acceptor flux of each face by itself: phi_AD times
     // the swept volume, phi_AD the acceptor's fraction where the donor's
     // interface faces the face, the donor's otherwise.
-    const auto          normal = gradients(phi, false);
+    const auto          normal = gradients(phi, false, Fit::interface);
     std::vector<double> material_out(n_cells, 0.), void_out(n_cells, 0.);
     carrier_flux.assign(n_faces, 0.);
     for (unsigned int f = 0; f < n_faces; ++f)
@@ -433,7 +444,7 @@ namespace shism
     const auto         grad =
       reconstruction == Reconstruction::first_order ?
         std::vector<Tensor<1, dim>>(n_cells) :
-        gradients(q, reconstruction == Reconstruction::limited_linear, true);
+        gradients(q, reconstruction == Reconstruction::limited_linear, Fit::carrier);
     amount.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       amount[c] = carrier_old[c] * q[c];

@@ -826,6 +826,9 @@ namespace shism
     const bool hourglass = hourglass_control();
     for (unsigned int c = 0; c < state.size(); ++c)
       {
+        // void has no corner forces (compute_forces): no work to book
+        if (has_void && !(state.mass[c] > 0.))
+          continue;
         double vb[n_vertices][dim], va[n_vertices][dim];
         gather(c, v_before, vb);
         gather(c, v_after, va);
@@ -914,6 +917,15 @@ namespace shism
     kinematics.dt                        = dt;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
+        // Pure void stays void whatever its cell does
+        // (material_volume_after_step with no material and no mass), and
+        // carries nothing: its geometry is the remap's business (most of a
+        // SHISM target's cells are void). Its volume is set there.
+        if (has_void && !(state.mass[c] > 0.) && state.volume_fraction[c] == 0.)
+          {
+            kinematics.empty[c] = 1;
+            continue;
+          }
         double x[n_vertices][dim], v[n_vertices][dim], xm[n_vertices][dim];
         gather(c, position, x);
         gather(c, velocity, v);
@@ -963,7 +975,9 @@ namespace shism
             state.volume[c]  = g.volume;
             state.density[c] = state.mass[c] / g.volume;
           }
-        if (empty && !has_void) // eroded: carries nothing
+        // without mass (void, or eroded) a cell carries no stress, q or
+        // force: its rates are not needed
+        if (empty)
           continue;
         double sum_sq    = 0.;
         for (unsigned int k = 0; k < n_vertices; ++k)

@@ -147,13 +147,15 @@ namespace shism
     // the cells' shape after the Lagrangian step): then the cell momenta
     // M_c u_c sum to the nodal momentum exactly.
     const std::vector<std::array<double, n_vertices>> &w_old = corner_mass_fractions;
+    // (a cell left without mass gives its nodes none: its weights are moot)
     std::vector<std::array<double, n_vertices>>        w_new(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
-      {
-        double x[n_vertices][dim];
-        gather(c, target, x);
-        w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
-      }
+      if (new_mass[c] != 0.)
+        {
+          double x[n_vertices][dim];
+          gather(c, target, x);
+          w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
+        }
     double kinetic_before = 0.;
     for (unsigned int i = 0; i < n_owned; ++i)
       kinetic_before += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
@@ -186,7 +188,7 @@ namespace shism
         cell_remap->remap_specific(component, u_new, r);
         outflow_momentum[d] += cell_remap->outflow();
         for (unsigned int c = 0; c < n_cells; ++c)
-          {
+          if (new_mass[c] != 0.)
             for (unsigned int k = 0; k < n_vertices; ++k)
               {
                 const unsigned int dof = cell_dofs[(c * n_vertices + k) * dim + d];
@@ -195,7 +197,6 @@ namespace shism
                   m * (theta[c] * velocity.local_element(dof) + u_new[c] - theta[c] * u_here[c][d]);
                 mass.local_element(dof) += m;
               }
-          }
       }
     condense_and_compress(mass);
     condense_and_compress(momentum);

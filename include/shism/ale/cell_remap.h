@@ -133,10 +133,26 @@ namespace shism
     }
 
   private:
-    /// Least-squares gradients (limited: Barth-Jespersen); where `masked`,
-    /// neighbours that hold no carrier (void) are left out.
+    /// a volume fraction within this of 0 or 1 is pure
+    static constexpr double pure_fraction = 1e-12;
+
+    /// Which cells a gradient is fitted for, and from which neighbours.
+    enum class Fit
+    {
+      /// every cell, from every neighbour
+      all,
+      /// the cells holding carrier, from the neighbours holding it (void
+      /// holds no value, and no flux leaves it)
+      carrier,
+      /// the cells of a volume fraction strictly between 0 and 1 (only
+      /// there does an interface normal enter the fluxes)
+      interface
+    };
+
+    /// Least-squares gradients (limited: Barth-Jespersen); zero for the
+    /// cells `fit` leaves out.
     std::vector<dealii::Tensor<1, dim>>
-    gradients(const std::vector<double> &average, bool limited, bool masked = false) const;
+    gradients(const std::vector<double> &average, bool limited, Fit fit) const;
 
     /// Per face the carrier flux times q reconstructed at the swept
     /// region's centroid; per cell the new amounts of carrier times q.
