@@ -41,19 +41,27 @@ namespace shism
                     placed[i][d] = prescribed_references[i][d] +
                                    prescribed_displacement->value(prescribed_references[i], d);
               }
+            // A node moves by its place's motion since the last remap,
+            // counted up to a quarter cell (a void node has not moved in the
+            // Lagrangian step, and a fast penetrator's rear face moves more
+            // than a quarter cell per step), plus a quarter cell to catch
+            // up where the place jumped (an eroded surface) or the node lags.
             for (unsigned int i = 0; i < placed.size(); ++i)
               {
                 Tensor<1, dim> step;
                 for (unsigned int d = 0; d < dim; ++d)
                   step[d] = placed[i][d] - position.local_element(prescribed_node_dofs[i][d]);
                 const double length = step.norm();
+                const double limit =
+                  prescribed_step_limit[i] +
+                  std::min(placed[i].distance(prescribed_last_placed[i]), prescribed_step_limit[i]);
                 for (unsigned int d = 0; d < dim; ++d)
                   target.local_element(prescribed_node_dofs[i][d]) =
-                    length <= prescribed_step_limit[i] ?
-                      placed[i][d] :
-                      position.local_element(prescribed_node_dofs[i][d]) +
-                        prescribed_step_limit[i] / length * step[d];
+                    length <= limit ? placed[i][d] :
+                                      position.local_element(prescribed_node_dofs[i][d]) +
+                                        limit / length * step[d];
               }
+            prescribed_last_placed = placed;
           }
         target.update_ghost_values();
         smoother->smooth(target, 1e-8);
@@ -443,9 +451,10 @@ namespace shism
                 }
             }
         }
-    // a prescribed node moves at most a quarter of its smallest cell per
-    // remap (the swept faces of the remap reach the neighbours only): its
-    // partner may jump (an eroded penetrator's surface)
+    // beyond its place's own motion, a prescribed node moves at most a
+    // quarter of its smallest cell per remap (the swept faces of the remap
+    // reach the neighbours only): its place may jump (an eroded
+    // penetrator's surface)
     std::map<unsigned int, double> smallest_cell;
     for (const auto &cell : dof_handler.active_cell_iterators())
       if (cell->is_locally_owned() || cell->is_ghost())
@@ -464,6 +473,7 @@ namespace shism
           prescribed_references.push_back(node.second);
           prescribed_step_limit.push_back(0.25 * smallest_cell.at(index));
         }
+    prescribed_last_placed = prescribed_references;
     // the band: within band_width of a Lagrangian or prescribed node
     // (reference positions). Its nodes on the rest of the mesh boundary stay
     // Eulerian (a free boundary node would let the smoothing pull the

@@ -537,8 +537,11 @@ namespace shism
     /// the prescribed nodes: reference positions and local dofs
     std::vector<dealii::Point<dim>>                 prescribed_references;
     std::vector<std::array<unsigned int, dim>>      prescribed_node_dofs;
-    /// the farthest a prescribed node moves in one remap, m
+    /// the farthest a prescribed node moves in one remap beyond what its
+    /// place moved since the last remap, m
     std::vector<double>                             prescribed_step_limit;
+    /// where the last remap placed each prescribed node
+    std::vector<dealii::Point<dim>>                 prescribed_last_placed;
     PrescribedNodeMotion                            prescribed_motion;
     double                    band_width       = 0.;
     /// the band reaches every interior node: no Eulerian far field is left
