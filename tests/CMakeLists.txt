@@ -344,11 +344,15 @@ stability_test(shism_hypervelocity ${STABILITY}/shism-hypervelocity.prm
   --second-resolution
   "SHISM/Geometry/Cell size=1e-3|SHISM/Geometry/Outer cell size=2e-3|Output/Directory=output/stability/shism-hypervelocity-coarse"
   --max-residual-change 0.01)
-# and 4000 m/s at 0.4 mm: the void target nodes at the rod's rear face
-# follow their partners (they fell behind, and the band folded)
+# and 4000 m/s (the rod's epsilon 0.5), at 0.4 mm and on 1 mm cells: the
+# void target nodes at the rod's rear face follow their partners (they fell
+# behind, and the band folded)
 stability_test(shism_hypervelocity_4000 ${STABILITY}/shism-hypervelocity-4000.prm
   --iterative --max-energy-error 1e-10 --min-plastic-strain rod 1 --expect-output
-  "penetrator rod: .*: perforated")
+  "penetrator rod: .*: perforated"
+  --second-resolution
+  "SHISM/Geometry/Cell size=1e-3|SHISM/Geometry/Outer cell size=2e-3|Output/Directory=output/stability/shism-hypervelocity-4000-coarse"
+  --max-residual-change 0.01)
 stability_test(shism_band_wider_than_mesh ${STABILITY}/shism-band-wider-than-mesh.prm
   --iterative --max-energy-error 1e-10
   --expect-output "covering every interior node .warning: 'Band width' is wider than the mesh")
