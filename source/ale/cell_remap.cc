@@ -275,7 +275,6 @@ namespace shism
   {
     const unsigned int n_cells = cell_old.size();
     const unsigned int n_faces = topology.faces.size();
-    constexpr double   pure    = pure_fraction;
     mixed.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       mixed[c] = phi[c] < 1. - 1e-6;
@@ -290,13 +289,13 @@ namespace shism
         const int    d = donor(f);
         const double V = std::abs(swept[f].volume);
         // (an inverted cell, which only void may be, gives nothing)
-        if (d < 0 || V == 0. || !(phi[d] > pure) || !(cell_old[d].volume > 0.))
+        if (d < 0 || V == 0. || !(phi[d] > pure_fraction) || !(cell_old[d].volume > 0.))
           continue;
         const auto & face     = topology.faces[f];
         const int    acceptor = face.cells[0] == d ? face.cells[1] : face.cells[0];
         const double phi_a    = acceptor >= 0 ? phi[acceptor] : 0.; // outside: void
         double       F        = V;
-        if (phi[d] < 1. - pure)
+        if (phi[d] < 1. - pure_fraction)
           {
             const double g = normal[d].norm();
             const bool   facing =
@@ -316,7 +315,7 @@ namespace shism
     for (unsigned int f = 0; f < n_faces; ++f)
       {
         const int d = donor(f);
-        if (d < 0 || !(phi[d] > pure) || !(cell_old[d].volume > 0.))
+        if (d < 0 || !(phi[d] > pure_fraction) || !(cell_old[d].volume > 0.))
           continue;
         const double V        = std::abs(swept[f].volume);
         const double material = phi[d] * cell_old[d].volume;
