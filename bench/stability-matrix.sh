@@ -11,10 +11,11 @@
 #                   cells of tests/prm/shism-coarse.prm, 12 us), the rod's
 #                   tip held as in prm/stability/shism-hypervelocity.prm,
 #                   uneroded and eroded as in prm/stability/shism-eroded-tip.prm
-#   ballistic-limit shot 1829's scene 5 m/s below and above V_BL (default
-#                   the level-0 estimate with the clamped edge, V_BL=268),
-#                   800 us, on cells of 0.8 and 0.4 mm at the rod; the
-#                   verdicts must agree between the two
+#   ballistic-limit shot 1829's scene 5 m/s below and above the ballistic
+#                   limit on cells of 0.4 and 0.8 mm at the rod, the verdicts
+#                   asserted at both: without friction
+#                   (prm/stability/shism-near-limit-*.prm), and the block with
+#                   its friction (V_BL, default its 0.4 mm estimate 268)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 SHISM=${SHISM:-build/shism}
@@ -47,19 +48,31 @@ for row in $ROWS; do
         done
       done ;;
     ballistic-limit)
-      # two resolutions: the generated mesh at 0.8 / 2 mm (rod / outside)
-      # and the Forrestal block's 0.4 / 1 mm (level 1, 0.2 / 0.5 mm, takes
-      # about 5 h per run at 800 us on this machine)
-      for cells in 8e-4:2e-3 4e-4:1e-3; do
-        for v in $((V_BL - 5)) $((V_BL + 5)); do
-          log=$out/limit-$v-cells-${cells%%:*}.log
-          "$SHISM" prm/forrestal/shot-1829.prm --set "SHISM/Striking velocity=$v" \
-            --set "Time/End time=800e-6" --set "Output/Write fields=false" \
-            --set "Output/Directory=$out/limit-$v-cells-${cells%%:*}" \
-            --set "SHISM/Geometry/Cell size=${cells%%:*}" \
-            --set "SHISM/Geometry/Outer cell size=${cells##*:}" > "$log" 2>&1
-          echo "near the limit, $v m/s, cells ${cells%%:*} m (status $?): $(verdict "$log")"
-        done
+      # 5 m/s either side of the ballistic limit, on the block's 0.4 mm
+      # cells and on 0.8 mm cells: tests/check_stability.py asserts every
+      # row's checks, the verdict at both meshes and a decision without
+      # oscillating contact. Frictionless (prm/stability/shism-near-limit*.prm,
+      # V_bl of the 0.4 mm mesh in the scenes), and the block with its
+      # friction (V_BL, 800 us as its ballistic-limit search).
+      coarse="SHISM/Geometry/Cell size=8e-4|SHISM/Geometry/Outer cell size=2e-3"
+      for side in below above; do
+        expected=$([ $side = below ] && echo stopped || echo perforated)
+        log=$out/near-limit-$side.log
+        python3 tests/check_stability.py --shism "$SHISM" prm/stability/shism-near-limit-$side.prm \
+          --set "Output/Directory=$out/near-limit-$side" \
+          --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
+          --max-contact-changes 1 --expect-verdict $expected \
+          --second-resolution "$coarse|Output/Directory=$out/near-limit-$side-0.8mm" > "$log" 2>&1
+        echo "near the limit, frictionless, $side (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
+        v=$([ $side = below ] && echo $((V_BL - 5)) || echo $((V_BL + 5)))
+        log=$out/near-limit-block-$v.log
+        python3 tests/check_stability.py --shism "$SHISM" prm/forrestal/shot-1829.prm \
+          --set "SHISM/Striking velocity=$v" --set "Time/End time=800e-6" \
+          --set "Output/Write fields=false" --set "Output/Directory=$out/near-limit-block-$v" \
+          --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
+          --max-contact-changes 1 --expect-verdict $expected \
+          --second-resolution "$coarse|Output/Directory=$out/near-limit-block-$v-0.8mm" > "$log" 2>&1
+        echo "near the limit, the block, $v m/s (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
       done ;;
     *) echo "unknown row '$row'; rows: ci hypervelocity ballistic-limit"; exit 2 ;;
   esac

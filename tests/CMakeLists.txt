@@ -353,6 +353,18 @@ stability_test(shism_hypervelocity_4000 ${STABILITY}/shism-hypervelocity-4000.pr
   --second-resolution
   "SHISM/Geometry/Cell size=1e-3|SHISM/Geometry/Outer cell size=2e-3|Output/Directory=output/stability/shism-hypervelocity-4000-coarse"
   --max-residual-change 0.01)
+# near the ballistic limit, without friction: 5 m/s below and above the
+# 0.4 mm mesh's V_bl, on 0.8 mm cells (the 0.4 mm half, 20 min a run, is in
+# bench/stability-matrix.sh): a clean decision, the contact (a force above 1 %
+# of its peak, until it falls below 0.1 %) ending at most once
+set(NEAR_LIMIT_CHECKS
+  --set "SHISM/Geometry/Cell size=8e-4" --set "SHISM/Geometry/Outer cell size=2e-3"
+  --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2
+  --max-contact-changes 1)
+stability_test(shism_near_limit_below ${STABILITY}/shism-near-limit-below.prm
+  ${NEAR_LIMIT_CHECKS} --expect-verdict stopped)
+stability_test(shism_near_limit_above ${STABILITY}/shism-near-limit-above.prm
+  ${NEAR_LIMIT_CHECKS} --expect-verdict perforated)
 stability_test(shism_band_wider_than_mesh ${STABILITY}/shism-band-wider-than-mesh.prm
   --iterative --max-energy-error 1e-10
   --expect-output "covering every interior node .warning: 'Band width' is wider than the mesh")

@@ -7,7 +7,7 @@ the energy balance within the row's bound; the largest contact penetration
 after the iteration below its tolerance (iterative projection); cells with
 material never inverted (smallest scaled Jacobian > 0). A row may add its
 own assertions (a warning in the output, hourglass energy, number of
-contact changes, steps). Prints the row of the table in doc/stability.md."""
+contact changes, steps, the penetrator's verdict). Prints the row of the table in doc/stability.md."""
 import argparse
 import csv
 import math
@@ -34,6 +34,18 @@ def main():
                    help="iterative projection: penetration below the tolerance")
     p.add_argument("--pair", help="contact pair whose changes are counted")
     p.add_argument("--min-contact-changes", type=int, default=0)
+    p.add_argument("--max-contact-changes", type=int,
+                   help="at most this many changes between contact and separation "
+                        "(a decision without oscillating contact)")
+    p.add_argument("--contact-force-fraction", type=float, default=0.,
+                   help="count contact episodes by force: one starts when the normal "
+                        "force rises above this fraction of the run's largest and ends "
+                        "when it falls below a tenth of that (so that a force decaying "
+                        "through the threshold counts once); default 0: a change of the "
+                        "active set between any force and none")
+    p.add_argument("--expect-verdict", choices=("perforated", "stopped"),
+                   help="the SHISM penetrator's verdict (stopped: at rest, held or "
+                        "thrown back), at every resolution")
     p.add_argument("--min-steps", type=int, default=0)
     p.add_argument("--max-hourglass-fraction", type=float,
                    help="hourglass energy / internal energy at the end")
@@ -45,16 +57,19 @@ def main():
     p.add_argument("--expect-stop", help="the run must stop (status 3) with this diagnostic")
     p.add_argument("--second-resolution", metavar="SETS",
                    help="run again with these --set entries (separated by '|'), "
-                        "assert the same, and compare the residual velocities")
+                        "assert the same (the verdict too), and compare the "
+                        "residual velocities if --max-residual-change is given")
     p.add_argument("--max-residual-change", type=float,
                    help="bound on |V_r(second) - V_r(first)| / V_r(first)")
     a = p.parse_args()
-    if a.second_resolution and a.max_residual_change is None:
-        p.error("--second-resolution needs --max-residual-change")
+    if a.second_resolution and a.max_residual_change is None and not a.expect_verdict:
+        p.error("--second-resolution needs --max-residual-change or --expect-verdict")
 
     first = check_run(a, a.set)
     if a.second_resolution:
         second = check_run(a, a.set + a.second_resolution.split("|"))
+        if a.max_residual_change is None:
+            return
         change = abs(second - first) / first
         print(f"residual velocity {first:.2f} and {second:.2f} m/s: change {change:.2e}")
         if not change <= a.max_residual_change:
@@ -92,7 +107,16 @@ def check_run(a, sets):
     hourglass = float(last["hourglass"]) / max(float(last["internal"]), 1e-300)
     changes = 0
     if a.pair:
-        active = [int(r["active"]) > 0 for r in read_rows(f"{directory}/contact-{a.pair}.csv")]
+        contact = read_rows(f"{directory}/contact-{a.pair}.csv")
+        if a.contact_force_fraction > 0.:
+            on = a.contact_force_fraction * max(float(r["normal_force"]) for r in contact)
+            active, state = [], False
+            for r in contact:
+                force = float(r["normal_force"])
+                state = force > on if not state else force >= 0.1 * on
+                active.append(state)
+        else:
+            active = [int(r["active"]) > 0 for r in contact]
         changes = sum(x != y for x, y in zip(active, active[1:]))
     print(f"| {os.path.basename(a.scene)} {' '.join(sets)} | steps {steps} | energy {energy:.1e} "
           f"| mass {mass:.1e} | penetration / tolerance {penetration:.2e} | smallest scaled "
@@ -123,6 +147,14 @@ def check_run(a, sets):
             fail(f"error {error} > {a.max_error}")
     if changes < a.min_contact_changes:
         fail(f"only {changes} changes between contact and separation")
+    if a.max_contact_changes is not None and changes > a.max_contact_changes:
+        fail(f"{changes} changes between contact and separation > {a.max_contact_changes}")
+    if a.expect_verdict:
+        v = re.search(r"^penetrator .*last contact at t = \S+ s: (\w+)", out, re.M)
+        verdict = v.group(1) if v else "none"
+        print(f"verdict: {verdict}")
+        if verdict != a.expect_verdict:
+            fail(f"the penetrator's verdict is '{verdict}', expected '{a.expect_verdict}'")
     m = re.search(r"^residual velocity: (\S+) m/s", out, re.M)
     return float(m.group(1)) if m else float("nan")
 
