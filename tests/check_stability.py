@@ -7,7 +7,8 @@ the energy balance within the row's bound; the largest contact penetration
 after the iteration below its tolerance (iterative projection); cells with
 material never inverted (smallest scaled Jacobian > 0). A row may add its
 own assertions (a warning in the output, hourglass energy, number of
-contact changes, steps, the penetrator's verdict). Prints the row of the table in doc/stability.md."""
+contact changes, steps, the penetrator's verdict). Prints the row of the
+table in doc/stability.md."""
 import argparse
 import csv
 import math
