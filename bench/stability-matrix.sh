@@ -29,6 +29,19 @@ verdict() { # log: the run's last word
     sed -e 's/^.*: \(perforated\|stopped\|undecided[^,]*\)$/\1/' | tail -n 2 | tr '\n' ' '
 }
 
+near_limit() { # name, expected verdict, scene, further --set entries:
+  # tests/check_stability.py on the scene (0.4 mm) and on 0.8 mm cells
+  local name=$1 expected=$2 scene=$3 log=$out/$1.log
+  shift 3
+  python3 tests/check_stability.py --shism "$SHISM" "$scene" "$@" \
+    --set "Output/Directory=$out/$name" \
+    --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
+    --max-contact-changes 1 --expect-verdict "$expected" --second-resolution \
+    "SHISM/Geometry/Cell size=8e-4|SHISM/Geometry/Outer cell size=2e-3|Output/Directory=$out/$name-0.8mm" \
+    > "$log" 2>&1
+  echo "$name (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
+}
+
 for row in $ROWS; do
   case $row in
     ci)
@@ -54,25 +67,13 @@ for row in $ROWS; do
       # oscillating contact. Frictionless (prm/stability/shism-near-limit*.prm,
       # V_bl of the 0.4 mm mesh in the scenes), and the block with its
       # friction (V_BL, 800 us as its ballistic-limit search).
-      coarse="SHISM/Geometry/Cell size=8e-4|SHISM/Geometry/Outer cell size=2e-3"
       for side in below above; do
         expected=$([ $side = below ] && echo stopped || echo perforated)
-        log=$out/near-limit-$side.log
-        python3 tests/check_stability.py --shism "$SHISM" prm/stability/shism-near-limit-$side.prm \
-          --set "Output/Directory=$out/near-limit-$side" \
-          --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
-          --max-contact-changes 1 --expect-verdict $expected \
-          --second-resolution "$coarse|Output/Directory=$out/near-limit-$side-0.8mm" > "$log" 2>&1
-        echo "near the limit, frictionless, $side (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
+        near_limit near-limit-$side $expected prm/stability/shism-near-limit-$side.prm
         v=$([ $side = below ] && echo $((V_BL - 5)) || echo $((V_BL + 5)))
-        log=$out/near-limit-block-$v.log
-        python3 tests/check_stability.py --shism "$SHISM" prm/forrestal/shot-1829.prm \
+        near_limit near-limit-block-$v $expected prm/forrestal/shot-1829.prm \
           --set "SHISM/Striking velocity=$v" --set "Time/End time=800e-6" \
-          --set "Output/Write fields=false" --set "Output/Directory=$out/near-limit-block-$v" \
-          --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
-          --max-contact-changes 1 --expect-verdict $expected \
-          --second-resolution "$coarse|Output/Directory=$out/near-limit-block-$v-0.8mm" > "$log" 2>&1
-        echo "near the limit, the block, $v m/s (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
+          --set "Output/Write fields=false"
       done ;;
     *) echo "unknown row '$row'; rows: ci hypervelocity ballistic-limit"; exit 2 ;;
   esac
