@@ -18,6 +18,16 @@ namespace shism
     const unsigned int n_owned      = inverse_mass.size();
     const bool         axisymmetric = geometry == Geometry::axisymmetric;
     const auto         r            = remap_reconstruction;
+    // the kinetic energy the remap takes, from here to the void's velocity
+    // on the new mesh (the void's nodes, below 1e-12 of a full node's
+    // mass, change velocity too)
+    auto kinetic_energy = [&]() {
+      double sum = 0.;
+      for (unsigned int i = 0; i < n_owned; ++i)
+        sum += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
+      return sum;
+    };
+    const double kinetic_before = kinetic_energy();
     VectorType target;
     eulerian_positions(t, target);
     if (smoothed_band)
@@ -164,10 +174,6 @@ namespace shism
           gather(c, target, x);
           w_new[c] = lumped_mass_fractions<dim>(x, axisymmetric);
         }
-    double kinetic_before = 0.;
-    for (unsigned int i = 0; i < n_owned; ++i)
-      kinetic_before += 0.5 * mass.local_element(i) * std::pow(velocity.local_element(i), 2);
-
     VectorType momentum;
     momentum.reinit(velocity);
     mass = 0.;
@@ -208,7 +214,6 @@ namespace shism
       }
     condense_and_compress(mass);
     condense_and_compress(momentum);
-    double kinetic_after = 0.;
     for (unsigned int i = 0; i < n_owned; ++i)
       {
         const double m  = mass.local_element(i);
@@ -219,10 +224,7 @@ namespace shism
           // the support keeps the velocity of the mass the remap brought
           support_impulse[dof_component[i]] +=
             m * velocity.local_element(i) - momentum.local_element(i);
-        kinetic_after += 0.5 * m * std::pow(velocity.local_element(i), 2);
       }
-    // the kinetic energy lost, including what left with outflowing mass
-    remap_dissipation += kinetic_before - kinetic_after;
     velocity.update_ghost_values();
     distribute_constraints(velocity);
 
@@ -236,6 +238,8 @@ namespace shism
     position = target;
     if (has_void)
       extend_velocity_into_void();
+    // the kinetic energy lost, including what left with outflowing mass
+    remap_dissipation += kinetic_before - kinetic_energy();
     // the forces of the next step's first kick, on the new mesh
     if (axisymmetric)
       compute_forces<true>(t);
