@@ -356,10 +356,12 @@ stability_test(shism_hypervelocity_4000 ${STABILITY}/shism-hypervelocity-4000.pr
 # near the ballistic limit, without friction: 5 m/s below and above the
 # 0.4 mm mesh's V_bl, on 0.8 mm cells (the 0.4 mm half, 20 min a run, is in
 # bench/stability-matrix.sh): a clean decision, the contact (a force above 1 %
-# of its peak, until it falls below 0.1 %) ending at most once
+# of its peak, until it falls below 0.1 %) ending at most once. The balance
+# is held to 1e-12 (round-off: 9e-14): 215 m/s gave 2.6e-12 while the remap
+# left the void's velocity extension out of its booking
 set(NEAR_LIMIT_CHECKS
   --set "SHISM/Geometry/Cell size=8e-4" --set "SHISM/Geometry/Outer cell size=2e-3"
-  --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2
+  --iterative --max-energy-error 1e-12 --pair nose --contact-force-fraction 1e-2
   --max-contact-changes 1)
 stability_test(shism_near_limit_below ${STABILITY}/shism-near-limit-below.prm
   ${NEAR_LIMIT_CHECKS} --expect-verdict stopped)
