@@ -320,6 +320,13 @@ stability_test(taylor_bar_plastic_flow ${VERIFICATION}/taylor-bar.prm
   --max-energy-error 1e-12 --min-plastic-strain rod 2 --max-hourglass-fraction 0.01)
 stability_test(taylor_bar_eulerian_plastic_flow ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian-coarse.prm
   --max-energy-error 1e-12 --min-plastic-strain rod 2 --max-hourglass-fraction 0.01)
+# the same with the other mixed-cell closure (material in tension takes its
+# share of a compression; doc/stability.md, the debris film)
+stability_test(taylor_bar_eulerian_plastic_flow_equal_strain
+  ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian-coarse.prm
+  --set "Body rod/ALE/Mixed-cell closure=equal strain in tension"
+  --set "Output/Directory=output/taylor-bar-eulerian-coarse-equal-strain"
+  --max-energy-error 1e-12 --min-plastic-strain rod 2 --max-hourglass-fraction 0.01)
 # spall and void opening, repeated, in a remapped (Eulerian) target
 stability_test(spall_ale ${STABILITY}/spall-ale.prm
   --max-energy-error 1e-12 --expect-output "failed cells of plate = [1-9]")

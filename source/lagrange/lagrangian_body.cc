@@ -200,6 +200,17 @@ namespace shism
                       "than this share of it carries no stress (a sliver "
                       "cannot resist the deformation of the whole cell); its "
                       "mass, momentum and energy are kept and remapped.");
+    prm.declare_entry("Mixed-cell closure",
+                      "void first",
+                      Patterns::Selection("void first|equal strain in tension"),
+                      "How a cell holding material and void shares a volume "
+                      "change (include/shism/ale/mixed_cell_closure.h): void "
+                      "first (Benson 1992: the void closes before the "
+                      "material is compressed and opens before it is "
+                      "stretched), or the same except that material in "
+                      "tension takes its volume fraction's share of a "
+                      "compression, so that its tension does work on its own "
+                      "volume (doc/stability.md, the debris film).");
     prm.enter_subsection("Material region");
     MaterialRegion<dim>::declare_parameters(prm);
     prm.leave_subsection();
@@ -318,6 +329,9 @@ namespace shism
     prm.leave_subsection();
     has_void = !material_region.fills_everything();
     minimum_volume_fraction = prm.get_double("Minimum volume fraction");
+    mixed_cell_closure      = prm.get("Mixed-cell closure") == "void first" ?
+                                MixedCellClosure::void_first :
+                                MixedCellClosure::equal_strain_in_tension;
     if (const std::string origin = prm.get("Chord origin"); !origin.empty())
       {
         const auto parts = Utilities::split_string_list(origin, ',');
@@ -962,7 +976,9 @@ namespace shism
                                          phi * state.volume[c],
                                          state.mass[c],
                                          reference_density,
-                                         has_failed(failed));
+                                         has_failed(failed),
+                                         mixed_cell_closure,
+                                         trace(state.stress[c]) > 0.);
             phi                  = material_volume / g.volume;
             // slivers below the minimum fraction carry no stress
             kinematics.empty[c] = !(state.mass[c] > 0. && phi >= minimum_volume_fraction);

@@ -438,6 +438,10 @@ namespace shism
         a << ", remap every " << remap_interval << " step(s), "
           << reconstruction[static_cast<int>(remap_reconstruction)]
           << " reconstruction; material region: " << material_region.description();
+        if (has_void)
+          a << "; mixed cells: "
+            << (mixed_cell_closure == MixedCellClosure::void_first ? "void first" :
+                                                                     "equal strain in tension");
         lines.push_back(a.str());
       }
     return lines;

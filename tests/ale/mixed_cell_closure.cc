@@ -6,7 +6,9 @@
 // * expansion relaxes compressed material up to rho_ref, then opens void:
 //   material in a mixed cell is never pulled into tension;
 // * a full intact cell takes the volume change whole (it may be in
-//   tension); a full failed cell expands like a mixed one.
+//   tension); a full failed cell expands like a mixed one;
+// * with equal strain in tension, intact material in tension takes its
+//   share of a compression.
 
 #include <shism/ale/mixed_cell_closure.h>
 
@@ -37,5 +39,16 @@ main()
         material_volume_after_step(1., 1.1, 1., 2., rho, true), 1., tol);
   check("full failed cell compressed by 10 %: the material is compressed",
         material_volume_after_step(1., 0.9, 1., 2., rho, true), 0.9, tol);
+  // equal strain in tension: material in tension takes its share of a
+  // compression, and only of a compression
+  const auto equal = MixedCellClosure::equal_strain_in_tension;
+  check("equal strain: material (0.5) in tension compressed by 0.1 takes 0.05",
+        material_volume_after_step(1., 0.9, 0.5, M, rho, false, equal, true), 0.45, tol);
+  check("equal strain: material not in tension compressed by 0.1: void first",
+        material_volume_after_step(1., 0.9, 0.5, M, rho, false, equal, false), 0.5, tol);
+  check("equal strain: material in tension expanded by 0.2: void opens",
+        material_volume_after_step(1., 1.2, 0.5, M, rho, false, equal, true), 0.5, tol);
+  check("equal strain: failed material in tension compressed by 0.1: void first",
+        material_volume_after_step(1., 0.9, 0.5, M, rho, true, equal, true), 0.5, tol);
   return unit_check::exit_status();
 }

@@ -5,6 +5,24 @@
 namespace shism
 {
   /**
+   * Which closure a body with void takes (`ALE/Mixed-cell closure`):
+   * - void_first: the void takes every volume change first
+   *   (material_volume_after_step);
+   * - equal_strain_in_tension: the same, except that material in tension
+   *   takes its share phi of a cell's compression. Under void first, a
+   *   tensile pressure works on a volume change its material does not
+   *   take, and the work comes out of the material's energy; a sliver's
+   *   tension can then feed on itself (doc/stability.md, the debris film).
+   *   With the share the work is the material's own, and the tension
+   *   relaxes as the material is compressed.
+   */
+  enum class MixedCellClosure
+  {
+    void_first,
+    equal_strain_in_tension
+  };
+
+  /**
    * The material volume of a cell holding material and void after a
    * Lagrangian step changed the cell's volume from V_old to V_new; the
    * material had the volume Vm_old and has the mass M.
@@ -26,20 +44,27 @@ namespace shism
    * Comput. Methods Appl. Mech. Engrg. 99, 1992, sec. 5: void takes up the
    * volume change first); the relaxation of compressed material is ours, so
    * that a cell that is emptied by the remap does not keep a trapped
-   * pressure.
+   * pressure. With MixedCellClosure::equal_strain_in_tension, intact
+   * material in tension (in_tension) takes its share of a compression,
+   * Vm = Vm_old V_new / V_old.
    */
   inline double
-  material_volume_after_step(const double V_old,
-                             const double V_new,
-                             const double Vm_old,
-                             const double M,
-                             const double rho_ref,
-                             const bool   failed)
+  material_volume_after_step(const double           V_old,
+                             const double           V_new,
+                             const double           Vm_old,
+                             const double           M,
+                             const double           rho_ref,
+                             const bool             failed,
+                             const MixedCellClosure closure    = MixedCellClosure::void_first,
+                             const bool             in_tension = false)
   {
     const double void_old = V_old - Vm_old;
     const double dV       = V_new - V_old;
     if (void_old <= 1e-12 * V_old && !failed)
       return V_new;
+    if (closure == MixedCellClosure::equal_strain_in_tension && in_tension && !failed &&
+        dV < 0.)
+      return std::clamp(Vm_old * V_new / V_old, 0., V_new);
     double Vm = dV < 0. ? Vm_old + std::min(0., dV + std::max(void_old, 0.)) :
                           std::min(Vm_old + dV, std::max(Vm_old, M / rho_ref));
     return std::clamp(Vm, 0., V_new);

@@ -16,6 +16,7 @@
 #include <shism/ale/cell_remap.h>
 #include <shism/ale/material_region.h>
 #include <shism/ale/mesh_smoother.h>
+#include <shism/ale/mixed_cell_closure.h>
 #include <shism/ale/remap_topology.h>
 #include <shism/base/geometry.h>
 #include <shism/contact/surface_extract.h>
@@ -562,6 +563,8 @@ namespace shism
     MaterialRegion<dim> material_region;
     bool                has_void = false;
     double              minimum_volume_fraction = 1e-3;
+    /// how a mixed cell shares a volume change (ALE/Mixed-cell closure)
+    MixedCellClosure mixed_cell_closure = MixedCellClosure::void_first;
     std::optional<dealii::Point<dim>> chord_origin;
     /// the largest nodal mass at t = 0 (the scale of "light" nodes)
     double              full_node_mass = 0.;
