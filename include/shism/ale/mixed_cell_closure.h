@@ -76,8 +76,8 @@ namespace shism
                              const double           M,
                              const double           rho_ref,
                              const bool             failed,
-                             const MixedCellClosure closure    = MixedCellClosure::void_first,
-                             const bool             in_tension = false)
+                             const MixedCellClosure closure,
+                             const bool             in_tension)
   {
     const double void_old = V_old - Vm_old;
     const double dV       = V_new - V_old;
