@@ -246,6 +246,22 @@ add_test(NAME shism_coarse_frames
   frames ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --tol 1e-10 --rel-tol 0.01
   --max-overlap 1e-3
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# SHISM/Stop when decided on 1 mm cells: shot 2048 perforates and shot 1829
+# is stopped (end time 300 us) as in a run to the end time; the residual
+# velocity to 1e-3, and the run ends at least 10 % of the end time earlier.
+add_test(NAME shism_coarse_stop_when_decided_perforated
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  decided ${CMAKE_SOURCE_DIR}/prm/forrestal/shot-2048.prm
+  --set "SHISM/Geometry/Cell size=1e-3" --set "SHISM/Geometry/Outer cell size=2e-3"
+  --set "Output/Write fields=false" --rel-tol 1e-3 --min-saving 0.1
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME shism_coarse_stop_when_decided_stopped
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  decided ${CMAKE_SOURCE_DIR}/prm/forrestal/shot-1829.prm
+  --set "SHISM/Geometry/Cell size=1e-3" --set "SHISM/Geometry/Outer cell size=2e-3"
+  --set "Time/End time=300e-6" --set "Output/Write fields=false"
+  --rel-tol 1e-3 --min-saving 0.1
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the aluminium piston on an Eulerian mesh tracking the piston: the fronts
 # in the lab frame, X_el = D_el t and X_pl = D_pl t at t = 5 us, within 2 %
 shism_test(ale_piston_aluminium_eulerian_wave_positions

@@ -9,6 +9,7 @@ import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check import fail, output_directory, run, summary_value  # noqa: E402
+from shism_summary import penetrator_verdict, residual_velocity  # noqa: E402
 
 
 def momentum_drift(history, axis):
@@ -182,6 +183,38 @@ def frames(args):
         fail(f"frames differ by {difference:.3e} of the speed lost > {args.rel_tol}")
 
 
+def decided(args):
+    """A SHISM scene run to its end time and with 'SHISM/Stop when decided':
+    the second ends earlier by at least --min-saving of the end time, with
+    the same verdict and, when perforated, the same residual velocity to
+    --rel-tol."""
+    sets = [a for s in args.set or [] for a in ("--set", s)]
+    results = []
+    for stop in ("false", "true"):
+        directory = output_directory(args.scene) + ("-decided" if stop == "true" else "-full")
+        out = run([args.shism, *sets, "--set", f"SHISM/Stop when decided={stop}",
+                   "--set", f"Output/Directory={directory}", args.scene])
+        verdict, v = penetrator_verdict(out), residual_velocity(out)
+        if verdict is None or v is None:
+            fail(f"no verdict or residual velocity with 'Stop when decided = {stop}'")
+        t = summary_value(out, "end time")
+        results.append((verdict, v, t))
+        print(f"Stop when decided = {stop}: {verdict} at t = {t:.6e} s, residual velocity "
+              f"{v:.6f} m/s")
+    (full_verdict, full_v, full_t), (early_verdict, early_v, early_t) = results
+    if full_verdict.split()[0] != early_verdict.split()[0] or full_verdict.startswith("undecided"):
+        fail(f"verdicts differ or undecided: '{full_verdict}' to the end, '{early_verdict}' "
+             "when decided")
+    saving = 1. - early_t / full_t
+    print(f"ended {saving:.1%} of the end time earlier; residual velocities differ by "
+          f"{abs(early_v - full_v):.3e} m/s")
+    if not saving >= args.min_saving:
+        fail(f"ended only {saving:.1%} earlier, expected at least {args.min_saving:.0%}")
+    if abs(early_v - full_v) > args.rel_tol * max(full_v, 1e-300) and full_v > 0.:
+        fail(f"residual velocity {early_v} when decided, {full_v} to the end: more than "
+             f"{args.rel_tol} apart")
+
+
 def conservation(args):
     """Mass (with what left the mesh), momentum along an axis and the
     energy balance (with the kinetic energy the remap dissipates) at every
@@ -213,6 +246,13 @@ def main():
                    help="difference of the two frames' speeds over the speed lost")
     f.add_argument("--max-overlap", type=float, required=True,
                    help="target mass lost to contact overlap, fraction of the plate")
+    d = sub.add_parser("decided")
+    d.add_argument("scene")
+    d.add_argument("--set", action="append", help="a parameter for both runs, 'path=value'")
+    d.add_argument("--rel-tol", type=float, required=True,
+                   help="residual velocities, relative")
+    d.add_argument("--min-saving", type=float, required=True,
+                   help="fraction of the end time the decided run saves at least")
     t = sub.add_parser("translation")
     t.add_argument("scene")
     t.add_argument("--body", required=True)
@@ -245,7 +285,7 @@ def main():
     h.add_argument("--set", action="append", help="a parameter for every run, 'path=value'")
     args = p.parse_args()
     {"conservation": conservation, "translation": translation, "tracking": tracking,
-     "chords": chords, "frames": frames}[args.what](args)
+     "chords": chords, "frames": frames, "decided": decided}[args.what](args)
     print("CHECK PASSED")
 
 

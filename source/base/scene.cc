@@ -445,6 +445,7 @@ namespace shism
     double step_seconds  = 0.; // the time steps alone, for the grind time
     double largest_drift = 0.; // of the energy balance, J
     double smallest_quality = 1.; // the smallest scaled Jacobian of any history row
+    bool   decided_early    = false; // ended by SHISM/Stop when decided
     try
       {
         while (t < end_time * (1. - 1e-12) &&
@@ -552,6 +553,12 @@ namespace shism
                           << " %  ETA " << spent * (end_time - t) / t << " s"
                           << std::endl;
               }
+            if (step % history_interval == 0 && shism->stops_when_decided() &&
+                shism->decided(t))
+              {
+                decided_early = true;
+                break;
+              }
           }
       }
     catch (const SimulationFailure &failure)
@@ -632,6 +639,9 @@ namespace shism
             post << " m/s\n";
           }
       }
+    if (decided_early)
+      post << "run ended at t = " << t << " s, before the end time " << end_time
+           << " s: the outcome was decided (SHISM/Stop when decided)\n";
     if (shism->active())
       post << shism->summary(t) << '\n';
     for (const auto &contact : contacts)

@@ -52,6 +52,14 @@ namespace shism
                       "has acted or its axial velocity has changed by less than 0.1 % "
                       "(debris may keep touching it), s; its residual velocity is then "
                       "the axial velocity of its centre of mass.");
+    prm.declare_entry("Stop when decided",
+                      "false",
+                      Patterns::Bool(),
+                      "End the run before Time/End time once the outcome can no longer "
+                      "change: the penetrator has left the plate (its rear end past the "
+                      "back face) and is free, or it is held in the plate, or it has moved "
+                      "back out of the plate over a whole debris window. The summary is "
+                      "that of the time the run ends.");
     prm.declare_entry("Debris window",
                       "50e-6",
                       Patterns::Double(0.),
@@ -95,6 +103,7 @@ namespace shism
     target_name     = prm.get("Target");
     separation_time = prm.get_double("Separation time");
     debris_window   = prm.get_double("Debris window");
+    stop_once_decided = prm.get_bool("Stop when decided");
     prm.enter_subsection("Analytic model");
     model_yield_stress   = prm.get_double("Yield stress");
     model_youngs_modulus = prm.get_double("Young's modulus");
@@ -395,58 +404,97 @@ namespace shism
   }
 
   template <int dim>
-  std::string
-  ShismCoupling<dim>::summary(const double t) const
+  typename ShismCoupling<dim>::Outcome
+  ShismCoupling<dim>::outcome(const double t) const
   {
-    if (!active())
-      return "";
-    const double v     = axial_velocity();
-    const double tip_y = tip_position(t);
-    const bool   through = tip_y < geometry.plate_back();
+    Outcome o;
+    o.v             = axial_velocity();
+    o.tip_y         = tip_position(t);
+    o.through       = o.tip_y < geometry.plate_back();
+    const double &v = o.v;
+    // the rows of the last two debris windows, from the newest back (the
+    // history grows with the run; this is called at every history row when
+    // the run stops once decided)
+    const double from = t - 2. * debris_window;
+    auto         row  = velocity_history.rbegin();
+    while (row != velocity_history.rend() && row->first > from)
+      ++row;
+    const auto recent_begin = row.base();
+    const auto recent_end   = velocity_history.end();
     // free: no contact force, or a speed that no longer changes (a rod
     // rubbing on debris), over the last separation time
     double v_before = v;
-    for (const auto &[time, speed] : velocity_history)
-      if (time <= t - separation_time)
-        v_before = speed;
+    for (auto r = velocity_history.rbegin(); r != velocity_history.rend(); ++r)
+      if (r->first <= t - separation_time)
+        {
+          v_before = r->second;
+          break;
+        }
     const bool steady = t >= separation_time && std::abs(v - v_before) <= 1e-3 * std::abs(v);
     // out of the plate, with debris that no longer slows it: the means of
     // the last two debris windows
-    auto mean = [&](const double from, const double to) {
+    auto mean = [&](const double lower, const double upper) {
       double sum = 0.;
       int    n   = 0;
-      for (const auto &[time, speed] : velocity_history)
-        if (time > from && time <= to)
+      for (auto r = recent_begin; r != recent_end; ++r)
+        if (r->first > lower && r->first <= upper)
           {
-            sum += speed;
+            sum += r->second;
             ++n;
           }
       return n > 0 ? sum / n : 0.;
     };
-    const double last_mean = mean(t - debris_window, t);
-    const bool   out       = tip_y + geometry.rod_length() < geometry.plate_back();
-    const bool   with_debris =
-      out && !(t - last_contact_time >= separation_time || steady) &&
-      t >= 2. * debris_window && last_mean > 0. &&
-      std::abs(last_mean - mean(t - 2. * debris_window, t - debris_window)) <= 1e-2 * last_mean;
-    const bool free = t - last_contact_time >= separation_time || steady || with_debris;
+    o.last_mean    = mean(t - debris_window, t);
+    const bool out = o.tip_y + geometry.rod_length() < geometry.plate_back();
+    o.with_debris  = out && !(t - last_contact_time >= separation_time || steady) &&
+                    t >= 2. * debris_window && o.last_mean > 0. &&
+                    std::abs(o.last_mean - mean(t - 2. * debris_window, t - debris_window)) <=
+                      1e-2 * o.last_mean;
+    o.free = t - last_contact_time >= separation_time || steady || o.with_debris;
     // held: still in the plate, and over the last two debris windows the
     // rod has moved less than 1 % of its length (a rod caught in the hole
     // rings about rest by a few m/s, so the sign of v at the end decides
     // nothing)
     const double moved = std::abs(mean(t - 2. * debris_window, t)) * 2. * debris_window;
     const bool   held  = !out && t >= 2. * debris_window && moved <= 1e-2 * geometry.rod_length();
+    // thrown back: moving out of the plate over the whole last debris window
+    bool thrown_back = t >= debris_window && v <= 0.;
+    for (auto r = recent_begin; r != recent_end; ++r)
+      if (r->first > t - debris_window)
+        thrown_back = thrown_back && r->second <= 0.;
+    o.verdict = v <= 0.               ? "stopped (not perforated)" :
+                o.through && o.free   ? "perforated" :
+                held                  ? "stopped (held in the plate)" :
+                o.through             ? "undecided: past the back face, still slowed by contact" :
+                                        "undecided: not through the plate yet";
+    // decided for good: out of the plate (rear end past the back face) and
+    // free, held, or thrown back
+    o.decided = (out && o.free && v > 0.) || held || thrown_back;
+    const double residual = o.with_debris ? o.last_mean : v;
+    o.residual            = o.through && o.free && residual > 0. ? residual : 0.;
+    return o;
+  }
+
+  template <int dim>
+  bool
+  ShismCoupling<dim>::decided(const double t) const
+  {
+    return active() && outcome(t).decided;
+  }
+
+  template <int dim>
+  std::string
+  ShismCoupling<dim>::summary(const double t) const
+  {
+    if (!active())
+      return "";
+    const Outcome o = outcome(t);
     std::ostringstream s;
     s << std::setprecision(6);
-    const char *verdict = v <= 0.              ? "stopped (not perforated)" :
-                          through && free      ? "perforated" :
-                          held                 ? "stopped (held in the plate)" :
-                          through              ? "undecided: past the back face, still slowed by contact" :
-                                                 "undecided: not through the plate yet";
     s << "penetrator " << penetrator_name << ": mass " << 1e3 * penetrator->ledger().mass
-      << " g, tip at y = " << tip_y << " m in the target's frame (plate back face "
-      << geometry.plate_back() << " m), axial velocity " << v << " m/s, last contact at t = "
-      << last_contact_time << " s: " << verdict << '\n';
+      << " g, tip at y = " << o.tip_y << " m in the target's frame (plate back face "
+      << geometry.plate_back() << " m), axial velocity " << o.v << " m/s, last contact at t = "
+      << last_contact_time << " s: " << o.verdict << '\n';
     const double lost    = target->prescribed_outflow();
     const double outflow = target->ledger().outflow_mass;
     s << "target " << target_name << ": mass lost to contact overlap (through the contact "
@@ -468,12 +516,11 @@ namespace shism
     s << "cavity-expansion model (rigid rod, beta = " << model_inertia_factor
       << ", mu = " << model_friction << "): ballistic limit " << model.ballistic_limit()
       << " m/s, residual velocity " << model.residual_velocity(striking_velocity) << " m/s\n";
-    if (with_debris)
+    if (o.with_debris)
       s << "penetrator " << penetrator_name << " has left the plate with debris on it: "
-        << "mean axial velocity over the last " << debris_window << " s " << last_mean
+        << "mean axial velocity over the last " << debris_window << " s " << o.last_mean
         << " m/s\n";
-    const double residual = with_debris ? last_mean : v;
-    s << "residual velocity: " << (through && free && residual > 0. ? residual : 0.) << " m/s";
+    s << "residual velocity: " << o.residual << " m/s";
     return s.str();
   }
 

@@ -67,6 +67,18 @@ namespace shism
     void
     observe(double t, bool write);
 
+    /// Whether the run ends once the outcome is decided (SHISM/Stop when
+    /// decided).
+    bool
+    stops_when_decided() const
+    {
+      return active() && stop_once_decided;
+    }
+
+    /// Whether at time t the outcome can no longer change (see outcome()).
+    bool
+    decided(double t) const;
+
     /// Summary lines: the residual velocity and how it was decided.
     std::string
     summary(double t) const;
@@ -75,6 +87,19 @@ namespace shism
     description() const;
 
   private:
+    /// The penetrator's state at time t against the plate, from its
+    /// velocity history: the verdict and, once perforated, the residual
+    /// velocity.
+    struct Outcome
+    {
+      double      v = 0., tip_y = 0., last_mean = 0., residual = 0.;
+      bool        through = false, free = false, with_debris = false, decided = false;
+      const char *verdict = "";
+    };
+
+    Outcome
+    outcome(double t) const;
+
     /// A point of the penetrator's surface: (1 - w) x_a + w x_b.
     struct Partner
     {
@@ -124,6 +149,7 @@ namespace shism
     std::string            penetrator_name, target_name;
     double                 separation_time   = 0.;
     double                 debris_window     = 0.;
+    bool                   stop_once_decided = false;
     double                 striking_velocity = 0.;
     bool                   reverse_ballistic = false;
     // the analytic model's target (SHISM/Analytic model)
