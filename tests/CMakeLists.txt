@@ -234,16 +234,17 @@ add_test(NAME ale_block_at_rest_band
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # SHISM on a coarse mesh (1 mm at the rod), 12 us of shot 1831: mass and
 # axial momentum with the outflow, and the energy balance, through contact,
-# remap and tracking; in both frames, whose speeds must agree to 1 % of the
-# speed the rod lost (Galilean invariance); the mass lost to contact overlap
-# stays below 0.1 % of the plate.
+# remap and tracking; in both frames, whose speeds must agree to 1e-7 of the
+# speed the rod lost (Galilean invariance; 1.0e-10 measured, 1.0e-3 before
+# the time step's Q stopped switching on the sign of a round-off divergence);
+# the mass lost to contact overlap stays below 0.1 % of the plate.
 add_test(NAME shism_coarse_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --axis y --tol 1e-10
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME shism_coarse_frames
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
-  frames ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --tol 1e-10 --rel-tol 0.01
+  frames ${CMAKE_CURRENT_SOURCE_DIR}/prm/shism-coarse.prm --tol 1e-10 --rel-tol 1e-7
   --max-overlap 1e-3
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # SHISM/Stop when decided on 1 mm cells: shot 2048 perforates and shot 1829

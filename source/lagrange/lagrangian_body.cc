@@ -1186,12 +1186,18 @@ namespace shism
           for (unsigned int i = 0; i < dim; ++i)
             f[dofs[k * dim + i]] += fc[k][i];
 
-        // time step (Flanagan & Belytschko: L = sqrt(2 / (b . b)))
+        // time step (Flanagan & Belytschko: L = sqrt(2 / (b . b))), the
+        // sound speed raised by the viscosity's Q. The linear term counts
+        // whether or not the cell compresses now: it acts as soon as the
+        // cell does. (Switched on the sign of div, as in Flanagan and
+        // Belytschko's Q, the step depended on the round-off of a uniform
+        // motion: a rod in free flight has div = +-1e-11 1/s, and the step
+        // changed by 6 % between the forward and the reverse-ballistic
+        // frame; doc/shism.md.) The quadratic term vanishes at div = 0.
         const double L   = std::sqrt(2. / sum_sq);
         const double div = trace(kinematics.rate_of_deformation[c]);
-        const double Q   = div < 0. ? linear_viscosity * cs -
-                                      quadratic_viscosity * L * div :
-                                      0.;
+        const double Q =
+          linear_viscosity * cs + (div < 0. ? -quadratic_viscosity * L * div : 0.);
         dt_min = std::min(dt_min, L / (Q + std::sqrt(Q * Q + cs * cs)));
       }
     local_time_step = dt_min;
