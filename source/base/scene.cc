@@ -682,7 +682,9 @@ namespace shism
                  << "\nsmallest scaled Jacobian = " << result.min_scaled_jacobian << '\n'
                  << post.str();
             if (result.error >= 0.)
-              *out << "error = " << result.error << " (" << error_norm << " of "
+              // all the digits: checks compare runs to 1e-10 (tests/check.py mpi)
+              *out << "error = " << std::setprecision(16) << result.error
+                   << std::setprecision(10) << " (" << error_norm << " of "
                    << error_field << (error_relative ? ", relative" : "")
                    << ")\n";
           }
