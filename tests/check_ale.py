@@ -154,20 +154,24 @@ def frames(args):
     conserve mass, axial momentum (with the outflow) and energy, and the
     penetrator's speed relative to the target agrees, measured against the
     speed it lost."""
-    speeds = []
+    speeds, times = [], []
     for frame in ("forward", "reverse ballistic"):
         directory = output_directory(args.scene) + "-" + frame.replace(" ", "-")
         out = run([args.shism, "--set", f"SHISM/Frame={frame}",
                    "--set", f"Output/Directory={directory}", args.scene])
         _, errors = conservation_errors(out, directory, "y")
         strike = float(re.search(r"SHISM: .*?, (\S+) m/s, ", out).group(1))
-        m = re.search(r"penetrator \S+: .* axial velocity (\S+) m/s", out)
-        if not m:
-            fail(f"no penetrator line in the {frame} output")
-        speeds.append(float(m.group(1)))
+        # the speed at the last history row, with all its digits (the
+        # summary prints six)
+        with open(directory + "/penetrator.csv") as f:
+            rows = list(csv.DictReader(f))
+        if not rows:
+            fail(f"no penetrator.csv rows in the {frame} output")
+        times.append(float(rows[-1]["time"]))
+        speeds.append(float(rows[-1]["axial_velocity"]))
         overlap = float(re.search(r"mass lost to contact overlap .* kg = (\S+) of the plate",
                                   out).group(1))
-        print(f"{frame}: axial velocity {speeds[-1]:.6f} m/s (striking {strike:g}); mass "
+        print(f"{frame}: axial velocity {speeds[-1]!r} m/s at t = {times[-1]!r} s (striking {strike:g}); mass "
               f"{errors['mass']:.2e}, momentum {errors['momentum']:.2e}, energy balance "
               f"{errors['energy']:.2e}, overlap {overlap:.2e} of the plate")
         if not overlap <= args.max_overlap:
@@ -175,6 +179,8 @@ def frames(args):
         for name, value in errors.items():
             if not value <= args.tol:
                 fail(f"{frame}: {name} error {value} > {args.tol}")
+    if times[0] != times[1]:
+        fail(f"the frames' last history rows are at different times: {times}")
     lost = strike - speeds[0]
     difference = abs(speeds[1] - speeds[0]) / lost
     print(f"frames differ by {abs(speeds[1] - speeds[0]):.3e} m/s, {difference:.2e} of the "
