@@ -458,8 +458,8 @@ namespace shism
     void
     remap_material(std::vector<double> &new_mass, std::vector<double> &density_new);
     /// Nodes without mass (in void) take the mean velocity of the massive
-    /// nodes of their cells (none: 0), so that the void next to material
-    /// moves with it in the Lagrangian step.
+    /// nodes of their cells (none: they keep theirs), so that the void next
+    /// to material moves with it in the Lagrangian step.
     void
     extend_velocity_into_void();
     /// ale mesh motion: the node classes (Lagrangian, band, Eulerian) and
