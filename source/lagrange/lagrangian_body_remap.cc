@@ -388,7 +388,7 @@ namespace shism
     // A node with no massive neighbour keeps its velocity (the target's
     // initial one, or what it took last): 0 would be the rest of the lab
     // frame, not of the target, and a Galilean boost must move the void
-    // with everything else (the reverse-ballistic frame, doc/shism.md).
+    // with everything else (the reverse-ballistic frame, doc/ale.md).
     for (unsigned int i = 0; i < n_owned; ++i)
       if (!massive(i) && !is_constrained[i] && !velocity_is_set[i] &&
           count.local_element(i) > 0.)
