@@ -410,8 +410,8 @@ namespace shism
     Outcome o;
     o.v             = axial_velocity();
     o.tip_y         = tip_position(t);
-    o.through       = o.tip_y < geometry.plate_back();
-    const double &v = o.v;
+    const bool    through = o.tip_y < geometry.plate_back();
+    const double &v       = o.v;
     // the rows of the last two debris windows, from the newest back (the
     // history grows with the run; this is called at every history row when
     // the run stops once decided)
@@ -450,7 +450,7 @@ namespace shism
                     t >= 2. * debris_window && o.last_mean > 0. &&
                     std::abs(o.last_mean - mean(t - 2. * debris_window, t - debris_window)) <=
                       1e-2 * o.last_mean;
-    o.free = t - last_contact_time >= separation_time || steady || o.with_debris;
+    const bool free = t - last_contact_time >= separation_time || steady || o.with_debris;
     // held: still in the plate, and over the last two debris windows the
     // rod has moved less than 1 % of its length (a rod caught in the hole
     // rings about rest by a few m/s, so the sign of v at the end decides
@@ -462,16 +462,16 @@ namespace shism
     for (auto r = recent_begin; r != recent_end; ++r)
       if (r->first > t - debris_window)
         thrown_back = thrown_back && r->second <= 0.;
-    o.verdict = v <= 0.               ? "stopped (not perforated)" :
-                o.through && o.free   ? "perforated" :
-                held                  ? "stopped (held in the plate)" :
-                o.through             ? "undecided: past the back face, still slowed by contact" :
-                                        "undecided: not through the plate yet";
+    o.verdict = v <= 0.          ? "stopped (not perforated)" :
+                through && free  ? "perforated" :
+                held             ? "stopped (held in the plate)" :
+                through          ? "undecided: past the back face, still slowed by contact" :
+                                   "undecided: not through the plate yet";
     // decided for good: out of the plate (rear end past the back face) and
     // free, held, or thrown back
-    o.decided = (out && o.free && v > 0.) || held || thrown_back;
+    o.decided = (out && free && v > 0.) || held || thrown_back;
     const double residual = o.with_debris ? o.last_mean : v;
-    o.residual            = o.through && o.free && residual > 0. ? residual : 0.;
+    o.residual            = through && free && residual > 0. ? residual : 0.;
     return o;
   }
 

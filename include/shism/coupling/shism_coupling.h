@@ -93,7 +93,7 @@ namespace shism
     struct Outcome
     {
       double      v = 0., tip_y = 0., last_mean = 0., residual = 0.;
-      bool        through = false, free = false, with_debris = false, decided = false;
+      bool        with_debris = false, decided = false;
       const char *verdict = "";
     };
 
