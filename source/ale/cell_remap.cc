@@ -40,6 +40,75 @@ namespace shism
   void
   CellRemap<dim>::set_motion(const double *x_old, const double *x_new)
   {
+    reached_cells.resize(topology.cell_dofs.size());
+    std::iota(reached_cells.begin(), reached_cells.end(), 0u);
+    reached_faces = every_face;
+    whole_mesh    = true;
+    set_geometry(x_old, x_new);
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::set_motion(const double *             x_old,
+                             const double *             x_new,
+                             const std::vector<double> &phi)
+  {
+    // the cells and faces left out have zero moments: clear the last
+    // motion's
+    const unsigned int n_cells = topology.cell_dofs.size();
+    if (whole_mesh)
+      {
+        cell_old.assign(n_cells, RegionMoments<dim>());
+        cell_new.assign(n_cells, RegionMoments<dim>());
+        swept.assign(topology.faces.size(), RegionMoments<dim>());
+      }
+    else
+      {
+        for (const unsigned int c : reached_cells)
+          cell_old[c] = cell_new[c] = RegionMoments<dim>();
+        for (const unsigned int f : reached_faces)
+          swept[f] = RegionMoments<dim>();
+      }
+    whole_mesh = false;
+    // Material reaches the face neighbours of its cells in one remap (the
+    // faces move less than a cell); the fits read the neighbours'
+    // centroids, and a speck looks for the richest of its vertex
+    // neighbours: hence two layers around the material, and the faces of
+    // the first.
+    std::vector<char> layer(n_cells, 3);
+    reached_cells.clear();
+    for (unsigned int c = 0; c < n_cells; ++c)
+      if (phi[c] > 0.)
+        {
+          layer[c] = 0;
+          reached_cells.push_back(c);
+        }
+    for (char l = 1; l <= 2; ++l)
+      for (unsigned int i = 0, n = reached_cells.size(); i < n; ++i)
+        {
+          const unsigned int c = reached_cells[i];
+          if (layer[c] == l - 1)
+            for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
+              if (layer[neighbour[j]] > l)
+                {
+                  layer[neighbour[j]] = l;
+                  reached_cells.push_back(neighbour[j]);
+                }
+        }
+    reached_faces.clear();
+    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+      {
+        const int *cells = topology.faces[f].cells;
+        if (layer[cells[0]] <= 1 || (cells[1] >= 0 && layer[cells[1]] <= 1))
+          reached_faces.push_back(f);
+      }
+    set_geometry(x_old, x_new);
+  }
+
+  template <int dim>
+  void
+  CellRemap<dim>::set_geometry(const double *x_old, const double *x_new)
+  {
     const unsigned int n_cells = topology.cell_dofs.size();
     cell_old.resize(n_cells);
     cell_new.resize(n_cells);
@@ -48,7 +117,7 @@ namespace shism
     auto at = [](const double *x, const std::array<unsigned int, dim> &dofs) {
       return point_of<dim>(x, dofs);
     };
-    for (unsigned int c = 0; c < n_cells; ++c)
+    for (const unsigned int c : reached_cells)
       {
         const auto &v = topology.cell_dofs[c];
         for (unsigned int k = 0; k < (1u << dim); ++k)
@@ -78,7 +147,7 @@ namespace shism
     // the centroids (a void cell may have collapsed to no volume: its
     // vertex average then, so that no NaN reaches its neighbours' fits)
     centroid_old.resize(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
+    for (const unsigned int c : reached_cells)
       {
         centroid_old[c] = Point<dim>(cell_old[c].moment / cell_old[c].volume);
         if (!(cell_old[c].volume > 0.) || !std::isfinite(centroid_old[c].norm_square()))
@@ -97,7 +166,7 @@ namespace shism
     // its normal (out of cells[0]: cells[0] grows)
     swept.resize(topology.faces.size());
     face_normal.resize(topology.faces.size());
-    for (unsigned int f = 0; f < topology.faces.size(); ++f)
+    for (const unsigned int f : reached_faces)
       {
         const auto &   v = topology.faces[f].vertices;
         Tensor<1, dim> n;
@@ -128,6 +197,8 @@ namespace shism
   double
   CellRemap<dim>::geometric_conservation_residual() const
   {
+    AssertThrow(whole_mesh,
+                ExcMessage("the geometric conservation residual needs the whole mesh's motion"));
     std::vector<double> change(cell_old.size(), 0.);
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
@@ -259,6 +330,7 @@ namespace shism
                                 std::vector<double> &      u_new,
                                 const Reconstruction       reconstruction) const
   {
+    AssertThrow(whole_mesh, ExcMessage("remap_density() needs the whole mesh's motion"));
     std::vector<double> amount, amount_new;
     transport(u, reconstruction, amount, amount_new);
     u_new.resize(amount.size());
@@ -272,6 +344,7 @@ namespace shism
                              std::vector<double> &      density_new,
                              const Reconstruction       reconstruction)
   {
+    AssertThrow(whole_mesh, ExcMessage("remap_mass() needs the whole mesh's motion"));
     carrier_flux = transport(density, reconstruction, carrier_old, carrier_new);
     specks.clear();
     mixed.clear();

@@ -87,7 +87,11 @@ namespace shism
                        std::abs(target.local_element(l) - reference_position.local_element(l) -
                                 offset[dof_component[l]]));
       }
-    cell_remap->set_motion(position.begin(), target.begin());
+    // (with void, only around the material)
+    if (has_void)
+      cell_remap->set_motion(position.begin(), target.begin(), state.volume_fraction);
+    else
+      cell_remap->set_motion(position.begin(), target.begin());
     const auto &old_cells = cell_remap->old_cells();
     const auto &new_cells = cell_remap->new_cells();
 
@@ -279,13 +283,13 @@ namespace shism
         bound[c] = std::min(threshold, scaled_jacobian(c, position));
       return q < bound[c];
     };
-    auto any_fold = [&](const VectorType &x) {
-      for (unsigned int c = 0; c < n_cells; ++c)
-        if (folds(c, x))
+    auto target_folds = [&]() {
+      for (const unsigned int c : foldable_cells)
+        if (folds(c, target))
           return true;
       return false;
     };
-    if (!any_fold(target))
+    if (!target_folds())
       return;
     // First the band's own nodes untangle the fold, with the prescribed
     // nodes where their partners are (one rank: the search reads its
@@ -293,7 +297,7 @@ namespace shism
     if (Utilities::MPI::n_mpi_processes(communicator) == 1)
       {
         untangle_band(target, folds);
-        if (!any_fold(target))
+        if (!target_folds())
           {
             ++untangled_remaps;
             return;
@@ -675,6 +679,21 @@ namespace shism
                                                    hanging_node_constraints,
                                                    position.get_partitioner(),
                                                    free_dof);
+    // (an Eulerian cell of scaled Jacobian >= 0.5 stays far above the
+    // folding threshold of relax_folded_target(), 0.1, when translated; a
+    // hanging node goes where its constraint's nodes go)
+    for (unsigned int c = 0; c < state.size(); ++c)
+      {
+        bool eulerian = true;
+        for (unsigned int i = 0; i < n_vertices * dim; ++i)
+          {
+            const unsigned int l = cell_dofs[c * n_vertices * dim + i];
+            eulerian = eulerian && node_class[l] == 0 &&
+                       !hanging_node_constraints.is_constrained(part.local_to_global(l));
+          }
+        if (!eulerian || scaled_jacobian(c, reference_position) < 0.5)
+          foldable_cells.push_back(c);
+      }
   }
 
   template <int dim>

@@ -14,7 +14,9 @@
 //   void cell collapsed to no volume (found by the 4000 m/s SHISM run,
 //   doc/stability.md) give nothing and take no NaN: the new volume
 //   fractions and masses stay finite and the material volume and mass are
-//   conserved.
+//   conserved;
+// * a remap of a body with void whose geometry is set up only around the
+//   material gives the whole mesh's results to the bit.
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -391,12 +393,72 @@ namespace
     unit_check::check("degenerate void: mass, relative change",
                       (mass_after - mass_before) / mass_before, 0., 1e-13);
   }
+
+  /// The remap of a body with void on the reached region only (set_motion
+  /// with the volume fractions) against the same remap on the whole mesh:
+  /// a disc of material with a mixed rim, on a 16 x 16 mesh refined where
+  /// x < 0.5 (hanging nodes), shaken and then moved smoothly. The new
+  /// volume fractions, masses and a carried specific field, and the cells
+  /// carried, must agree to the bit.
+  void
+  reached_region(const bool axisymmetric)
+  {
+    const std::string  what = "reached region, " + label<2>(axisymmetric) + ": ";
+    Mesh<2>            mesh(16, true);
+    std::mt19937       random(11);
+    std::uniform_real_distribution<double> shake(-0.1 / 32, 0.1 / 32);
+    const auto x_old = mesh.moved([&](const Point<2> &, unsigned int) { return shake(random); });
+    const auto x_new =
+      mesh.moved([](const Point<2> &X, unsigned int d) { return vortex(X, d, 0.01); });
+    const unsigned int  n = mesh.topology.cell_dofs.size();
+    std::vector<double> phi(n), rho(n), q(n);
+    unsigned int        n_material = 0;
+    for (unsigned int c = 0; c < n; ++c)
+      {
+        Point<2> centre;
+        for (const auto &vertex : mesh.topology.cell_dofs[c])
+          for (unsigned int d = 0; d < 2; ++d)
+            centre[d] += mesh.reference[vertex[d]] / 4.;
+        const double r = centre.distance(Point<2>(0.45, 0.4));
+        phi[c]         = std::clamp((0.25 - r) / 0.05, 0., 1.);
+        rho[c]         = 1. + centre[0];
+        q[c]           = 2. + std::sin(5. * centre[1]);
+        n_material += phi[c] > 0.;
+      }
+    CellRemap<2> whole(mesh.topology, axisymmetric), reached(mesh.topology, axisymmetric);
+    whole.set_motion(x_old.data(), x_new.data());
+    reached.set_motion(x_old.data(), x_new.data(), phi);
+    std::vector<std::vector<double>> result[2];
+    for (CellRemap<2> *remap : {&whole, &reached})
+      {
+        std::vector<double> phi_new, mass_new, q_new;
+        remap->remap_volume_fraction(phi, phi_new);
+        remap->remap_material_mass(rho, mass_new, CellRemap<2>::Reconstruction::limited_linear);
+        remap->remap_specific(q, q_new, CellRemap<2>::Reconstruction::limited_linear);
+        std::vector<double> carried_q;
+        for (const unsigned int c : remap->carried_cells())
+          carried_q.push_back(q_new[c]);
+        result[remap == &reached] = {phi_new, mass_new, carried_q};
+      }
+    unit_check::expect(n_material > 20 && n_material < n / 2,
+                       what + "material in " + std::to_string(n_material) + " of " +
+                         std::to_string(n) + " cells");
+    unit_check::expect(whole.carried_cells() == reached.carried_cells(),
+                       what + "the same cells carried (" +
+                         std::to_string(whole.carried_cells().size()) + ")");
+    const char *names[3] = {"volume fractions", "masses", "carried specific field"};
+    for (unsigned int i = 0; i < 3; ++i)
+      unit_check::expect(result[0][i] == result[1][i],
+                         what + "the same new " + names[i] + " to the bit");
+  }
 } // namespace
 
 int
 main()
 {
   degenerate_void();
+  for (const bool axisymmetric : {false, true})
+    reached_region(axisymmetric);
   for (const bool hanging : {false, true})
     {
       uniform_state<2>(false, hanging);

@@ -43,6 +43,17 @@ namespace shism
     void
     set_motion(const double *x_old, const double *x_new);
 
+    /// The same for a body with void whose material is in the cells of
+    /// volume fraction phi > 0: the geometry only where the remap can reach,
+    /// those cells and two layers of vertex neighbours around them (the
+    /// material's reach in one remap, the fits' stencils, the specks' new
+    /// cells), and the faces of the first layer. The other cells and faces
+    /// keep zero moments; a SHISM target is mostly void, far from its
+    /// material. Only remap_volume_fraction() and what follows it may then
+    /// be asked for.
+    void
+    set_motion(const double *x_old, const double *x_new, const std::vector<double> &phi);
+
     /// New cell averages of a field given by its old cell averages per unit
     /// volume (a density: mass, momentum or energy per volume), such that
     /// sum(average * V) changes only by what crosses the boundary.
@@ -118,7 +129,8 @@ namespace shism
       return cell_new;
     }
 
-    /// max over cells |V_new - V_old - sum of swept volumes| / V_old
+    /// max over cells |V_new - V_old - sum of swept volumes| / V_old (after
+    /// the whole mesh's set_motion())
     double
     geometric_conservation_residual() const;
 
@@ -159,6 +171,12 @@ namespace shism
       /// there does an interface normal enter the fluxes)
       interface
     };
+
+    /// The moments of the reached cells and of the reached faces' swept
+    /// regions, the cells' old vertices and centroids; resets the fits'
+    /// geometry.
+    void
+    set_geometry(const double *x_old, const double *x_new);
 
     /// The least-squares geometry of cell c (its neighbours' offsets and
     /// the matrix's inverse), once per motion.
@@ -230,6 +248,10 @@ namespace shism
     /// 0, 1, ..., n_faces - 1
     std::vector<unsigned int>       every_face;
     std::vector<RegionMoments<dim>> cell_old, cell_new, swept;
+    /// the cells and faces whose geometry the last motion set up (all, or
+    /// the region its material reaches)
+    bool                      whole_mesh = true;
+    std::vector<unsigned int> reached_cells, reached_faces;
     /// unit normal of each face at its old position
     std::vector<dealii::Tensor<1, dim>> face_normal;
     /// the geometry of the gradients: per cell its vertex neighbours in one

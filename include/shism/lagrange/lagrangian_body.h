@@ -565,6 +565,10 @@ namespace shism
     /// 3 prescribed
     std::vector<unsigned char>          node_class;
     std::unique_ptr<MeshSmoother<dim>> smoother;
+    /// the cells a remap's target can fold: those with a node that is not
+    /// Eulerian, or of a poor reference shape (an Eulerian cell's target is
+    /// its reference cell translated)
+    std::vector<unsigned int> foldable_cells;
     /// the largest distance of a band dof from its Eulerian position over
     /// the run, m (local; material_summary() reduces)
     double band_departure = 0.;
