@@ -546,6 +546,7 @@ namespace shism
     velocity_before_kick.reinit(velocity);
     kinematics.resize(n_cells);
     characteristic_length.assign(n_cells, 0.);
+    end_geometry.resize(n_cells);
     const bool axisymmetric = geometry == Geometry::axisymmetric;
     const double rho0       = material->reference_density();
     mass                    = 0.;
@@ -759,12 +760,12 @@ namespace shism
     if (axisymmetric)
       {
         compute_kinematics<true>(0.);
-        compute_forces<true>(0.);
+        compute_forces<true>(0., true);
       }
     else
       {
         compute_kinematics<false>(0.);
-        compute_forces<false>(0.);
+        compute_forces<false>(0., true);
       }
   }
 
@@ -949,7 +950,7 @@ namespace shism
           for (unsigned int d = 0; d < dim; ++d)
             xm[k][d] = x[k][d] - 0.5 * dt * v[k][d];
 
-        CellGeometry<dim> g;
+        CellGeometry<dim> &g = end_geometry[c];
         compute_geometry<axisymmetric>(x, g);
         // An empty cell (void, or eroded) carries nothing: its shape
         // matters only to the swept faces of the remap, which stops the run
@@ -1007,16 +1008,17 @@ namespace shism
           }
         characteristic_length[c] = std::sqrt(2. / sum_sq);
 
-        compute_geometry<axisymmetric>(xm, g);
+        CellGeometry<dim> gm;
+        compute_geometry<axisymmetric>(xm, gm);
         // the material's share of the cell (its work per mass in the
         // material's energy predictor is that of the mixture's stress)
         kinematics.midpoint_volume[c] =
-          has_void ? state.volume_fraction[c] * g.volume : g.volume;
+          has_void ? state.volume_fraction[c] * gm.volume : gm.volume;
         double L[dim][dim] = {};
         for (unsigned int k = 0; k < n_vertices; ++k)
           for (unsigned int i = 0; i < dim; ++i)
             for (unsigned int j = 0; j < dim; ++j)
-              L[i][j] += v[k][i] * g.grad[k][j];
+              L[i][j] += v[k][i] * gm.grad[k][j];
         SymmetricTensor<2, 3> &D = kinematics.rate_of_deformation[c];
         Tensor<1, 3> &         w = kinematics.spin[c];
         D = SymmetricTensor<2, 3>();
@@ -1028,7 +1030,7 @@ namespace shism
           {
             double hoop = 0.;
             for (unsigned int k = 0; k < n_vertices; ++k)
-              hoop += g.hoop[k] * v[k][0];
+              hoop += gm.hoop[k] * v[k][0];
             D[2][2] = hoop;
           }
         w[2] = 0.5 * (L[1][0] - L[0][1]);
@@ -1069,7 +1071,7 @@ namespace shism
   template <int dim>
   template <bool axisymmetric>
   void
-  LagrangianBody<dim>::compute_forces(const double t)
+  LagrangianBody<dim>::compute_forces(const double t, const bool at_kinematics_positions)
   {
     using Modes = HourglassModes<dim>;
     static const Modes modes;
@@ -1091,8 +1093,9 @@ namespace shism
         double x[n_vertices][dim], v[n_vertices][dim];
         gather(c, position, x);
         gather(c, velocity, v);
-        CellGeometry<dim> g;
-        compute_geometry<axisymmetric>(x, g);
+        CellGeometry<dim> &g = end_geometry[c];
+        if (!at_kinematics_positions)
+          compute_geometry<axisymmetric>(x, g);
 
         SymmetricTensor<2, 3> s = state.stress[c];
         const double          q = state.artificial_viscosity[c];
@@ -1381,9 +1384,9 @@ namespace shism
     {
       TimerOutput::Scope scope(timer, "step - forces");
       if (axisymmetric)
-        compute_forces<true>(t + dt);
+        compute_forces<true>(t + dt, true);
       else
-        compute_forces<false>(t + dt);
+        compute_forces<false>(t + dt, true);
     }
     {
       TimerOutput::Scope scope(timer, "step - kick, drift, BCs");

@@ -252,9 +252,9 @@ namespace shism
     remap_dissipation += kinetic_before - kinetic_energy();
     // the forces of the next step's first kick, on the new mesh
     if (axisymmetric)
-      compute_forces<true>(t);
+      compute_forces<true>(t, false);
     else
-      compute_forces<false>(t);
+      compute_forces<false>(t, false);
   }
 
   template <int dim>

@@ -446,9 +446,12 @@ namespace shism
     template <bool axisymmetric>
     void
     compute_kinematics(double dt);
+    /// The corner forces and the time step; at the positions of the last
+    /// compute_kinematics() (`at_kinematics_positions`) from the geometry
+    /// it kept.
     template <bool axisymmetric>
     void
-    compute_forces(double t);
+    compute_forces(double t, bool at_kinematics_positions);
     void
     apply_pressure(double t);
     void
@@ -652,6 +655,9 @@ namespace shism
     CellState         state;
     StepKinematics    kinematics;
     std::vector<double> characteristic_length;
+    /// per cell with material: its geometry at the end of the step
+    /// (compute_kinematics), which the forces take at the same positions
+    std::vector<CellGeometry<dim>> end_geometry;
     double            local_time_step = 0.;
 
     // the remap of an Eulerian body
