@@ -117,6 +117,9 @@ namespace shism
     DataOutBase::VtkFlags flags;
     flags.time  = time;
     flags.cycle = counter;
+    // (deal.II's default, best_compression, took 3 % of a SHISM run at
+    // 0.2 mm, for files 13 % smaller)
+    flags.compression_level = DataOutBase::VtkFlags::best_speed;
     data_out.set_flags(flags);
     return data_out.write_vtu_with_pvtu_record(directory + "/",
                                                body_name + tag,
