@@ -95,6 +95,9 @@ namespace shism
                   reached_cells.push_back(neighbour[j]);
                 }
         }
+    // (in ascending order, as the whole mesh's loops run: the specks are
+    // handed on in that order)
+    std::sort(reached_cells.begin(), reached_cells.end());
     reached_faces.clear();
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
@@ -216,22 +219,6 @@ namespace shism
   }
 
   template <int dim>
-  std::vector<Tensor<1, dim>>
-  CellRemap<dim>::gradients(const std::vector<double> &u,
-                            const bool                 limited,
-                            const Fit                  fit) const
-  {
-    const unsigned int          n_cells = cell_old.size();
-    std::vector<Tensor<1, dim>> grad(n_cells);
-    std::vector<unsigned int>   fitted;
-    for (unsigned int c = 0; c < n_cells; ++c)
-      if (fit == Fit::all || (u[c] > pure_fraction && u[c] < 1. - pure_fraction))
-        fitted.push_back(c);
-    fit_gradients(u, limited, false, fitted, grad);
-    return grad;
-  }
-
-  template <int dim>
   void
   CellRemap<dim>::prepare_fit(const unsigned int c) const
   {
@@ -305,11 +292,15 @@ namespace shism
   CellRemap<dim>::face_fluxes(const std::vector<double> &u,
                               const Reconstruction       reconstruction) const
   {
-    const unsigned int n_cells = cell_old.size();
-    const auto         grad =
-      reconstruction == Reconstruction::first_order ?
-        std::vector<Tensor<1, dim>>(n_cells) :
-        gradients(u, reconstruction == Reconstruction::limited_linear, Fit::all);
+    const unsigned int          n_cells = cell_old.size();
+    std::vector<Tensor<1, dim>> grad(n_cells);
+    if (reconstruction != Reconstruction::first_order)
+      {
+        std::vector<unsigned int> every_cell(n_cells);
+        std::iota(every_cell.begin(), every_cell.end(), 0u);
+        fit_gradients(
+          u, reconstruction == Reconstruction::limited_linear, false, every_cell, grad);
+      }
     std::vector<double> flux(topology.faces.size(), 0.);
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
@@ -359,18 +350,24 @@ namespace shism
   CellRemap<dim>::remap_volume_fraction(const std::vector<double> &phi,
                                         std::vector<double> &      phi_new)
   {
+    // (only the reached cells and faces can hold or pass material)
     const unsigned int n_cells = cell_old.size();
     const unsigned int n_faces = topology.faces.size();
     mixed.resize(n_cells);
-    for (unsigned int c = 0; c < n_cells; ++c)
+    for (const unsigned int c : reached_cells)
       mixed[c] = phi[c] < 1. - 1e-6;
     // First the donor-acceptor flux of each face by itself: phi_AD times
     // the swept volume, phi_AD the acceptor's fraction where the donor's
     // interface faces the face, the donor's otherwise.
-    const auto          normal = gradients(phi, false, Fit::interface);
+    std::vector<unsigned int> interface;
+    for (const unsigned int c : reached_cells)
+      if (phi[c] > pure_fraction && phi[c] < 1. - pure_fraction)
+        interface.push_back(c);
+    std::vector<Tensor<1, dim>> normal(n_cells);
+    fit_gradients(phi, false, false, interface, normal);
     std::vector<double> material_out(n_cells, 0.), void_out(n_cells, 0.);
     carrier_flux.assign(n_faces, 0.);
-    for (unsigned int f = 0; f < n_faces; ++f)
+    for (const unsigned int f : reached_faces)
       {
         const int    d = donor(f);
         const double V = std::abs(swept[f].volume);
@@ -398,7 +395,7 @@ namespace shism
     // more void than it has (material leaves a filling front only once the
     // donor is full). With less swept out than the donor holds, at most one
     // of the two scalings applies, and 0 <= phi <= 1 follows.
-    for (unsigned int f = 0; f < n_faces; ++f)
+    for (const unsigned int f : reached_faces)
       {
         const int d = donor(f);
         if (d < 0 || !(phi[d] > pure_fraction) || !(cell_old[d].volume > 0.))
@@ -417,7 +414,7 @@ namespace shism
     for (unsigned int c = 0; c < n_cells; ++c)
       carrier_old[c] = cell_old[c].volume > 0. ? phi[c] * cell_old[c].volume : 0.;
     carrier_new = carrier_old;
-    add_face_fluxes(carrier_flux, carrier_new);
+    add_face_fluxes(carrier_flux, reached_faces, carrier_new);
     // Specks. A donor that gave away (almost) all its material keeps a
     // remnant (down to 1e-17 of a cell) whose density and specific values,
     // ratios of cancelling sums, are garbage, and corners of an oblique
@@ -428,15 +425,15 @@ namespace shism
     // after it: conservative, and 1e-6 is the smallest volume fraction the
     // body keeps next to material.
     std::vector<char> touched(n_cells, 0); // held or passed material
-    for (unsigned int c = 0; c < n_cells; ++c)
+    for (const unsigned int c : reached_cells)
       touched[c] = carrier_old[c] > 0.;
-    for (unsigned int f = 0; f < n_faces; ++f)
+    for (const unsigned int f : reached_faces)
       if (carrier_flux[f] != 0.)
         for (const int c : topology.faces[f].cells)
           if (c >= 0)
             touched[c] = 1;
     specks.clear();
-    for (unsigned int c = 0; c < n_cells; ++c)
+    for (const unsigned int c : reached_cells)
       if (touched[c] && std::abs(carrier_new[c]) <= 1e-6 * cell_new[c].volume)
         {
           int richest = -1;
@@ -493,13 +490,14 @@ namespace shism
       carried_flux[f] = 0.;
     for (const unsigned int c : carrier_cells)
       carried_gradient[c] = Tensor<1, dim>();
+    // (the carrier is on the reached cells and faces only)
     carrier_faces.clear();
-    for (unsigned int f = 0; f < carrier_flux.size(); ++f)
+    for (const unsigned int f : reached_faces)
       if (donor(f) >= 0 && carrier_flux[f] != 0.)
         carrier_faces.push_back(f);
     carrier_cells.clear();
     carried.clear();
-    for (unsigned int c = 0; c < carrier_old.size(); ++c)
+    for (const unsigned int c : reached_cells)
       {
         if (carrier_old[c] > 0.)
           carrier_cells.push_back(c);

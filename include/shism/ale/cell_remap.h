@@ -162,16 +162,6 @@ namespace shism
     /// a volume fraction within this of 0 or 1 is pure
     static constexpr double pure_fraction = 1e-12;
 
-    /// Which cells a gradient is fitted for, and from which neighbours.
-    enum class Fit
-    {
-      /// every cell, from every neighbour
-      all,
-      /// the cells of a volume fraction strictly between 0 and 1 (only
-      /// there does an interface normal enter the fluxes)
-      interface
-    };
-
     /// The moments of the reached cells and of the reached faces' swept
     /// regions, the cells' old vertices and centroids; resets the fits'
     /// geometry.
@@ -182,15 +172,11 @@ namespace shism
     /// the matrix's inverse), once per motion.
     void
     prepare_fit(unsigned int c) const;
-    /// Least-squares gradients (limited: Barth-Jespersen); zero for the
-    /// cells `fit` leaves out.
-    std::vector<dealii::Tensor<1, dim>>
-    gradients(const std::vector<double> &average, bool limited, Fit fit) const;
-    /// The same into `grad` for the cells `fitted` only (the others are
-    /// left as they are), and each one's range into fit_range. `masked`
-    /// (the carried fields, fitted on the cells holding carrier): from the
-    /// neighbours holding it, since void holds no value and no flux leaves
-    /// it.
+    /// Least-squares gradients (limited: Barth-Jespersen) into `grad` for
+    /// the cells `fitted` only (the others are left as they are), and each
+    /// one's range into fit_range. `masked` (the carried fields, fitted on
+    /// the cells holding carrier): from the neighbours holding it, since
+    /// void holds no value and no flux leaves it.
     void
     fit_gradients(const std::vector<double> &          average,
                   bool                                 limited,
