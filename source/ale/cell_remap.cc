@@ -292,15 +292,11 @@ namespace shism
   CellRemap<dim>::face_fluxes(const std::vector<double> &u,
                               const Reconstruction       reconstruction) const
   {
-    const unsigned int          n_cells = cell_old.size();
-    std::vector<Tensor<1, dim>> grad(n_cells);
+    // (after the whole mesh's motion: every cell is reached)
+    std::vector<Tensor<1, dim>> grad(cell_old.size());
     if (reconstruction != Reconstruction::first_order)
-      {
-        std::vector<unsigned int> every_cell(n_cells);
-        std::iota(every_cell.begin(), every_cell.end(), 0u);
-        fit_gradients(
-          u, reconstruction == Reconstruction::limited_linear, false, every_cell, grad);
-      }
+      fit_gradients(
+        u, reconstruction == Reconstruction::limited_linear, false, reached_cells, grad);
     std::vector<double> flux(topology.faces.size(), 0.);
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {

@@ -47,10 +47,10 @@ namespace shism
     /// volume fraction phi > 0: the geometry only where the remap can reach,
     /// those cells and two layers of vertex neighbours around them (the
     /// material's reach in one remap, the fits' stencils, the specks' new
-    /// cells), and the faces of the first layer. The other cells and faces
-    /// keep zero moments; a SHISM target is mostly void, far from its
-    /// material. Only remap_volume_fraction() and what follows it may then
-    /// be asked for.
+    /// cells), and the faces of the cells up to the first layer. The other
+    /// cells and faces keep zero moments; a SHISM target is mostly void, far
+    /// from its material. Only remap_volume_fraction() and what follows it
+    /// may then be asked for.
     void
     set_motion(const double *x_old, const double *x_new, const std::vector<double> &phi);
 
