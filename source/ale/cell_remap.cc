@@ -75,29 +75,32 @@ namespace shism
     // centroids, and a speck looks for the richest of its vertex
     // neighbours: hence two layers around the material, and the faces of
     // the first.
-    std::vector<char> layer(n_cells, 3);
-    reached_cells.clear();
+    std::vector<char>         layer(n_cells, 3);
+    std::vector<unsigned int> front, next;
     for (unsigned int c = 0; c < n_cells; ++c)
       if (phi[c] > 0.)
         {
           layer[c] = 0;
-          reached_cells.push_back(c);
+          front.push_back(c);
         }
     for (char l = 1; l <= 2; ++l)
-      for (unsigned int i = 0, n = reached_cells.size(); i < n; ++i)
-        {
-          const unsigned int c = reached_cells[i];
-          if (layer[c] == l - 1)
-            for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
-              if (layer[neighbour[j]] > l)
-                {
-                  layer[neighbour[j]] = l;
-                  reached_cells.push_back(neighbour[j]);
-                }
-        }
+      {
+        next.clear();
+        for (const unsigned int c : front)
+          for (unsigned int j = neighbour_start[c]; j < neighbour_start[c + 1]; ++j)
+            if (layer[neighbour[j]] > l)
+              {
+                layer[neighbour[j]] = l;
+                next.push_back(neighbour[j]);
+              }
+        front.swap(next);
+      }
     // (in ascending order, as the whole mesh's loops run: the specks are
     // handed on in that order)
-    std::sort(reached_cells.begin(), reached_cells.end());
+    reached_cells.clear();
+    for (unsigned int c = 0; c < n_cells; ++c)
+      if (layer[c] <= 2)
+        reached_cells.push_back(c);
     reached_faces.clear();
     for (unsigned int f = 0; f < topology.faces.size(); ++f)
       {
