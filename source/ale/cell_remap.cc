@@ -74,7 +74,7 @@ namespace shism
     // faces move less than a cell); the fits read the neighbours'
     // centroids, and a speck looks for the richest of its vertex
     // neighbours: hence two layers around the material, and the faces of
-    // the first.
+    // the cells up to the first.
     std::vector<char>         layer(n_cells, 3);
     std::vector<unsigned int> front, next;
     for (unsigned int c = 0; c < n_cells; ++c)
