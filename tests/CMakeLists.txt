@@ -346,6 +346,18 @@ add_test(NAME ale_taylor_bar_eulerian
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # the longest test (about 5 min): start it first
 set_tests_properties(ale_taylor_bar_eulerian PROPERTIES COST 1000)
+# The remap's momentum hand-out with the averaging kept to the slivers
+# (ALE/Momentum averaging fraction = 0.01): remapping every step dissipates
+# no more than every fourth step (measured 0.84 times as much, 3.2e-3 of the
+# initial kinetic energy). With the default 1 every cell holding void
+# averages its nodes' velocities at each remap: 1.50 times as much, 3.3e-2
+# (doc/ale.md, twenty-fourth session).
+add_test(NAME ale_taylor_bar_eulerian_remap_frequency
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  remap-frequency ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian-coarse.prm --body rod
+  --intervals 1 4 --tol 1e-10 --max-ratio 1.1 --max-fraction 0.01
+  --set "Body rod/ALE/Momentum averaging fraction=0.01"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME ale_taylor_bar_eulerian_void_first
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   chords ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian.prm --body rod

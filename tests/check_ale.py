@@ -266,6 +266,36 @@ def conservation(args):
             fail(f"{name} error {value} > {args.tol}")
 
 
+def remap_frequency(args):
+    """A scene with void remapped every step and every --intervals[-1]
+    steps: a consistent remap dissipates no more kinetic energy when it
+    remaps more often (its error per remap shrinks with the mesh's motion),
+    so the dissipation at the first interval is at most --max-ratio of that
+    at the last, and below --max-fraction of the initial kinetic energy."""
+    sets = [a for s in args.set or [] for a in ("--set", s)]
+    dissipated = []
+    for interval in args.intervals:
+        directory = output_directory(args.scene) + f"-remap-interval-{interval}"
+        out = run([args.shism, *sets, "--set", f"Body {args.body}/ALE/Remap interval={interval}",
+                   "--set", f"Output/Directory={directory}", args.scene])
+        history, errors = conservation_errors(out, directory, args.axis)
+        for name, value in errors.items():
+            if not value <= args.tol:
+                fail(f"remap interval {interval}: {name} error {value} > {args.tol}")
+        dissipated.append(float(history[-1]["remap_dissipation"]) /
+                          float(history[0]["kinetic"]))
+        print(f"remap interval {interval}: the remap dissipated {dissipated[-1]:.4e} of the "
+              "initial kinetic energy")
+    ratio = dissipated[0] / dissipated[-1]
+    print(f"dissipation every {args.intervals[0]} step(s) / every {args.intervals[-1]}: "
+          f"{ratio:.3f}")
+    if not ratio <= args.max_ratio:
+        fail(f"remapping more often dissipates {ratio:.3f} times as much > {args.max_ratio}")
+    if not max(dissipated) <= args.max_fraction:
+        fail(f"the remap dissipated {max(dissipated):.3e} > {args.max_fraction} of the "
+             "initial kinetic energy")
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--shism", required=True)
@@ -326,9 +356,20 @@ def main():
     h.add_argument("--min-error-ratio", type=float,
                    help="by which the largest error falls at least from level to level")
     h.add_argument("--set", action="append", help="a parameter for every run, 'path=value'")
+    q = sub.add_parser("remap-frequency")
+    q.add_argument("scene")
+    q.add_argument("--body", required=True)
+    q.add_argument("--axis", default="y", help="of the momentum checked")
+    q.add_argument("--intervals", type=int, nargs=2, required=True,
+                   help="remap intervals, steps: the frequent one first")
+    q.add_argument("--tol", type=float, required=True, help="conservation, relative")
+    q.add_argument("--max-ratio", type=float, required=True)
+    q.add_argument("--max-fraction", type=float, required=True)
+    q.add_argument("--set", action="append", help="a parameter for both runs, 'path=value'")
     args = p.parse_args()
     {"conservation": conservation, "translation": translation, "tracking": tracking,
-     "chords": chords, "frames": frames, "decided": decided, "meshes": meshes}[args.what](args)
+     "chords": chords, "frames": frames, "decided": decided, "meshes": meshes,
+     "remap-frequency": remap_frequency}[args.what](args)
     print("CHECK PASSED")
 
 

@@ -201,6 +201,17 @@ namespace shism
                       "than this share of it carries no stress (a sliver "
                       "cannot resist the deformation of the whole cell); its "
                       "mass, momentum and energy are kept and remapped.");
+    prm.declare_entry("Momentum averaging fraction",
+                      "1",
+                      Patterns::Double(0., 1.),
+                      "phi_a: the remap hands a cell's momentum to its nodes "
+                      "with a share 1 - phi / phi_a by the cell's mean "
+                      "velocity where its material fills less than phi_a of "
+                      "it (a light node's velocity stays bounded), by the "
+                      "change of the cell's velocity elsewhere. 1: every "
+                      "cell holding void, in proportion to its void, a "
+                      "smoothing per remap that grows with the remap "
+                      "frequency (doc/ale.md); 0.01 keeps it to the slivers.");
     std::string closures;
     for (const char *name : mixed_cell_closure_names)
       closures += (closures.empty() ? "" : "|") + std::string(name);
@@ -355,10 +366,11 @@ namespace shism
                                      {context.file, context.section + "/ALE/Material region"});
     prm.leave_subsection();
     has_void = !material_region.fills_everything();
-    minimum_volume_fraction = prm.get_double("Minimum volume fraction");
-    mixed_cell_closure      = mixed_cell_closure_from_string(prm.get("Mixed-cell closure"));
-    traction_free_interface = prm.get("Mixed-cell stress") == "traction-free interface";
-    traction_free_gap       = prm.get_double("Traction-free gap");
+    minimum_volume_fraction     = prm.get_double("Minimum volume fraction");
+    momentum_averaging_fraction = prm.get_double("Momentum averaging fraction");
+    mixed_cell_closure          = mixed_cell_closure_from_string(prm.get("Mixed-cell closure"));
+    traction_free_interface     = prm.get("Mixed-cell stress") == "traction-free interface";
+    traction_free_gap           = prm.get_double("Traction-free gap");
     if (traction_free_gap > 0. && !traction_free_interface)
       throw InputError::for_entry(context.file,
                                   context.section + "/ALE",

@@ -106,8 +106,14 @@ namespace shism
           theta[c] = state.volume_fraction[c];
         extend_velocity_into_void();
         remap_material(new_mass, density_new);
+        // a cell below the averaging fraction hands out its momentum partly
+        // by its mean velocity, the more the less it holds (momentum, below)
+        const double phi_a = momentum_averaging_fraction;
         for (unsigned int c = 0; c < n_cells; ++c)
-          theta[c] = std::min(theta[c], state.volume_fraction[c]);
+          {
+            const double phi = std::min(theta[c], state.volume_fraction[c]);
+            theta[c]         = phi >= phi_a ? 1. : phi / phi_a;
+          }
       }
     else
       {
@@ -141,12 +147,16 @@ namespace shism
     // momentum M'_c u'_c to its nodes by the new corner masses:
     //   m'_k v'_k = sum_c w'_ck M'_c (theta_c v_k + u'_c - theta_c sum_j w'_cj v_j).
     // Any theta_c conserves momentum exactly (the theta terms of a cell sum
-    // to zero over its nodes). Where the material fills the cell, theta = 1:
-    // the nodes take the change of their cells' velocities, which leaves
-    // the velocities alone when the mesh does not move. In a cell holding
-    // void, theta = 0: its nodes take its velocity, so that a node of
-    // little mass (at an interface) gets a mean of bounded cell velocities
-    // and not the difference of two small momenta.
+    // to zero over its nodes). With theta = 1 the nodes take the change of
+    // their cells' velocities, which leaves the velocities alone when the
+    // mesh does not move. With theta = 0 they take the cells' velocities, so
+    // that a node of little mass gets a mean of bounded cell velocities and
+    // not the difference of two small momenta; but that moves every node of
+    // the cell a share 1 - theta of the way to the cell's mean however
+    // little the mesh moved, a smoothing per remap whose rate grows with
+    // the remap frequency. So theta = 1 in every cell holding at least the
+    // averaging fraction phi_a, and phi / phi_a below it; phi_a = 1 gives
+    // theta = phi in every cell (doc/ale.md, twenty-fourth session).
     // The old weights are those that built the nodal masses (not those of
     // the cells' shape after the Lagrangian step): then the cell momenta
     // M_c u_c sum to the nodal momentum exactly.

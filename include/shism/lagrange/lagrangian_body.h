@@ -585,6 +585,9 @@ namespace shism
     MaterialRegion<dim> material_region;
     bool                has_void = false;
     double              minimum_volume_fraction = 1e-3;
+    /// ALE/Momentum averaging fraction: below it a cell hands out its
+    /// momentum partly by its mean velocity (remap_to_reference)
+    double              momentum_averaging_fraction = 1.;
     /// how a mixed cell shares a volume change (ALE/Mixed-cell closure)
     MixedCellClosure mixed_cell_closure = MixedCellClosure::equal_strain_in_tension;
     /// ALE/Mixed-cell stress = traction-free interface: a mixed cell's
