@@ -376,11 +376,17 @@ namespace shism
     interface_gradient.assign(n_cells, Tensor<1, dim>());
     fit_gradients(phi, 1, false, false, interface, interface_gradient);
     std::vector<double> material_out(n_cells, 0.), void_out(n_cells, 0.);
+    // cells the void enters through the boundary (keep_void_from_boundary)
+    std::vector<char> void_from_boundary(n_cells, 0);
     carrier_flux.assign(n_faces, 0.);
     for (const unsigned int f : reached_faces)
       {
         const int    d = donor(f);
         const double V = std::abs(swept[f].volume);
+        if (keep_boundary_void && d < 0 && V > 0.)
+          for (const int c : topology.faces[f].cells)
+            if (c >= 0)
+              void_from_boundary[c] = 1;
         // (an inverted cell, which only void may be, gives nothing)
         if (d < 0 || V == 0. || !(phi[d] > pure_fraction) || !(cell_old[d].volume > 0.))
           continue;
@@ -480,7 +486,8 @@ namespace shism
     // and void specks: a cell whose void is below 1e-6 of it is full (void
     // is not conserved; the material's density takes the difference, a
     // relative 1e-6 at most), or round-off voids left by the fluxes would
-    // let material in tension open void inside a body
+    // let material in tension open void inside a body; unless asked to,
+    // also where the void came in through the boundary
     phi_new.resize(n_cells);
     for (unsigned int c = 0; c < n_cells; ++c)
       {
@@ -489,7 +496,7 @@ namespace shism
         phi_new[c] = cell_new[c].volume > 0. ?
                        std::clamp(carrier_new[c] / cell_new[c].volume, 0., 1.) :
                        0.;
-        if (phi_new[c] > 1. - 1e-6)
+        if (phi_new[c] > 1. - 1e-6 && !void_from_boundary[c])
           phi_new[c] = 1.;
       }
     index_carrier();

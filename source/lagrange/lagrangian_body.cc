@@ -201,6 +201,16 @@ namespace shism
                       "than this share of it carries no stress (a sliver "
                       "cannot resist the deformation of the whole cell); its "
                       "mass, momentum and energy are kept and remapped.");
+    prm.declare_entry("Keep void from the boundary",
+                      "false",
+                      Patterns::Bool(),
+                      "The remap closes a void below 1e-6 of a cell (the "
+                      "fluxes' voids inside a body). true: a void that comes "
+                      "in through the mesh's boundary (a SHISM target's "
+                      "contact surface put back on the rod, away from a "
+                      "separating wall) is kept however small; false: a wall "
+                      "that separates by less than 1e-6 of a cell per remap "
+                      "never opens (doc/shism.md, twenty-fourth session).");
     prm.declare_entry("Momentum averaging fraction",
                       "1",
                       Patterns::Double(0., 1.),
@@ -368,6 +378,7 @@ namespace shism
     has_void = !material_region.fills_everything();
     minimum_volume_fraction     = prm.get_double("Minimum volume fraction");
     momentum_averaging_fraction = prm.get_double("Momentum averaging fraction");
+    keep_boundary_void          = prm.get_bool("Keep void from the boundary");
     mixed_cell_closure          = mixed_cell_closure_from_string(prm.get("Mixed-cell closure"));
     traction_free_interface     = prm.get("Mixed-cell stress") == "traction-free interface";
     traction_free_gap           = prm.get_double("Traction-free gap");
@@ -660,6 +671,7 @@ namespace shism
         initial_cell_mass = state.mass;
         cell_remap     = std::make_unique<CellRemap<dim>>(remap_topology, axisymmetric);
         cell_remap->book_separately(prescribed_ids);
+        cell_remap->keep_void_from_boundary(keep_boundary_void);
         steps_since_remap = 0;
       }
 

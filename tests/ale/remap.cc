@@ -18,6 +18,10 @@
 // * a speck of material whose only vertex neighbour without material
 //   above the speck threshold is a void cell the new mesh inverts keeps its
 //   material (it used to hand it to that cell, where it vanished);
+// * void that comes in through the boundary: a full 4 x 4 mesh whose
+//   right boundary moves out by 1e-8 of a cell closes the void by default
+//   (below 1e-6 of a cell) and keeps it with keep_void_from_boundary, the
+//   material volume then conserved to round-off;
 // * a remap of a body with void whose geometry is set up only around the
 //   material gives the whole mesh's results to the bit;
 // * fields carried together (interleaved) give each field's result alone,
@@ -459,6 +463,50 @@ namespace
                        "and masses those of the whole mesh to the bit");
   }
 
+  /// Void through the boundary. A 4 x 4 mesh of the unit square full of
+  /// material; the new mesh moves the nodes of its right boundary out by
+  /// 2.5e-9 (1e-8 of a cell's width), so that void comes in through the
+  /// boundary faces there. Closed by default: the right column stays full.
+  /// With keep_void_from_boundary the void stays: phi < 1 there, and the
+  /// material volume is unchanged.
+  void
+  void_from_boundary()
+  {
+    Mesh<2>             mesh(4, false);
+    std::vector<double> x_new = mesh.reference;
+    for (unsigned int i = 0; i < x_new.size(); i += 2)
+      if (std::abs(mesh.reference[i] - 1.) < 1e-12)
+        x_new[i] += 2.5e-9;
+    const unsigned int n = mesh.topology.cell_dofs.size();
+    for (const bool keep : {false, true})
+      {
+        CellRemap<2> remap(mesh.topology, false);
+        remap.keep_void_from_boundary(keep);
+        remap.set_motion(mesh.reference.data(), x_new.data());
+        std::vector<double> phi(n, 1.), phi_new;
+        remap.remap_volume_fraction(phi, phi_new);
+        double       volume_before = 0., volume_after = 0.;
+        unsigned int opened = 0, right_column = 0;
+        for (unsigned int c = 0; c < n; ++c)
+          {
+            volume_before += phi[c] * remap.old_cells()[c].volume;
+            volume_after += phi_new[c] * remap.new_cells()[c].volume;
+            opened += phi_new[c] < 1.;
+            right_column += remap.new_cells()[c].volume > remap.old_cells()[c].volume;
+          }
+        const std::string what = keep ? "void from the boundary, kept: " :
+                                        "void from the boundary, closed: ";
+        unit_check::expect(right_column == 4,
+                           what + "the four cells of the right column grow (" +
+                             std::to_string(right_column) + ")");
+        unit_check::expect(opened == (keep ? 4u : 0u),
+                           what + std::to_string(opened) + " cells hold void");
+        if (keep)
+          unit_check::check(what + "material volume, relative change",
+                            (volume_after - volume_before) / volume_before, 0., 1e-14);
+      }
+  }
+
   /// The remap of a body with void on the reached region only (set_motion
   /// with the volume fractions) against the same remap on the whole mesh:
   /// a disc of material with a mixed rim, on a 16 x 16 mesh refined where
@@ -582,6 +630,7 @@ main()
 {
   degenerate_void();
   speck_beside_inverted_cell();
+  void_from_boundary();
   for (const bool axisymmetric : {false, true})
     {
       reached_region(axisymmetric);

@@ -182,9 +182,23 @@ namespace shism
       return last_separate_outflow;
     }
 
+    /// remap_volume_fraction() closes a void below 1e-6 of a cell (the
+    /// fluxes' voids inside a body). With `keep`, a cell's void that came
+    /// in through the boundary in this remap (a face whose donor is outside
+    /// the mesh: a SHISM target's contact surface put back on the rod, away
+    /// from a separating wall) is kept however small; closed, a wall that
+    /// separates by less than 1e-6 of a cell per remap never opens.
+    void
+    keep_void_from_boundary(const bool keep)
+    {
+      keep_boundary_void = keep;
+    }
+
   private:
     /// a volume fraction within this of 0 or 1 is pure
     static constexpr double pure_fraction = 1e-12;
+    /// keep_void_from_boundary()
+    bool keep_boundary_void = false;
 
     /// The moments of the reached cells and of the reached faces' swept
     /// regions, the cells' old vertices and centroids; resets the fits'

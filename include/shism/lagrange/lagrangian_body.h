@@ -588,6 +588,8 @@ namespace shism
     /// ALE/Momentum averaging fraction: below it a cell hands out its
     /// momentum partly by its mean velocity (remap_to_reference)
     double              momentum_averaging_fraction = 1.;
+    /// ALE/Keep void from the boundary (CellRemap::keep_void_from_boundary)
+    bool keep_boundary_void = false;
     /// how a mixed cell shares a volume change (ALE/Mixed-cell closure)
     MixedCellClosure mixed_cell_closure = MixedCellClosure::equal_strain_in_tension;
     /// ALE/Mixed-cell stress = traction-free interface: a mixed cell's
