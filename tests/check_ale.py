@@ -33,6 +33,14 @@ def conservation_errors(out, directory, axis):
                      "energy": summary_value(out, "largest relative energy error")}
 
 
+def require_conserved(errors, tol, label=""):
+    """Fails on the first of conservation_errors() above tol; label starts
+    the message (e.g. which run)."""
+    for name, value in errors.items():
+        if not value <= tol:
+            fail(f"{label}{name} error {value} > {tol}")
+
+
 def material_line(out, body):
     """The summary's 'material of <body>' line as numbers."""
     m = re.search(rf"material of {body}: volume = (\S+) m\^3, centroid = \(([^)]*)\) m, "
@@ -176,9 +184,7 @@ def frames(args):
               f"{errors['energy']:.2e}, overlap {overlap:.2e} of the plate")
         if not overlap <= args.max_overlap:
             fail(f"{frame}: overlap {overlap} of the plate > {args.max_overlap}")
-        for name, value in errors.items():
-            if not value <= args.tol:
-                fail(f"{frame}: {name} error {value} > {args.tol}")
+        require_conserved(errors, args.tol, f"{frame}: ")
     # (the traction-free interface's normals are least-squares fits of
     # positions that differ by the frames' translation: the steps agree to
     # round-off, not to the bit)
@@ -261,9 +267,7 @@ def conservation(args):
     print(f"mass {errors['mass']:.2e}, momentum along {args.axis} {errors['momentum']:.2e}, "
           f"energy balance {errors['energy']:.2e}; the remap dissipated {dissipated:.3e} of "
           f"the initial kinetic energy")
-    for name, value in errors.items():
-        if not value <= args.tol:
-            fail(f"{name} error {value} > {args.tol}")
+    require_conserved(errors, args.tol)
 
 
 def remap_frequency(args):
@@ -279,9 +283,7 @@ def remap_frequency(args):
         out = run([args.shism, *sets, "--set", f"Body {args.body}/ALE/Remap interval={interval}",
                    "--set", f"Output/Directory={directory}", args.scene])
         history, errors = conservation_errors(out, directory, args.axis)
-        for name, value in errors.items():
-            if not value <= args.tol:
-                fail(f"remap interval {interval}: {name} error {value} > {args.tol}")
+        require_conserved(errors, args.tol, f"remap interval {interval}: ")
         dissipated.append(float(history[-1]["remap_dissipation"]) /
                           float(history[0]["kinetic"]))
         print(f"remap interval {interval}: the remap dissipated {dissipated[-1]:.4e} of the "
