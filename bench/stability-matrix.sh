@@ -18,10 +18,12 @@
 #                   the rod's columns COARSENING (default the block's 1) of
 #                   the hole's faces wide
 #   ballistic-limit shot 1829's scene 5 m/s below and above the ballistic
-#                   limit on cells of 0.4 and 0.8 mm at the rod, the verdicts
+#                   limit on cells of 0.4 and 0.2 mm at the rod, the verdicts
 #                   asserted at both: without friction
 #                   (prm/stability/shism-near-limit-*.prm), and the block with
-#                   its friction (V_BL, default its 0.4 mm estimate 201;
+#                   its friction (V_BL, default its 0.4 mm estimate 201
+#                   under the remap rules before the twenty-fifth session,
+#                   not yet found again;
 #                   its verdicts there are decided by round-off,
 #                   doc/stability.md)
 set -uo pipefail
@@ -40,14 +42,14 @@ verdict() { # log: the run's last word
 }
 
 near_limit() { # name, expected verdict, scene, further --set entries:
-  # tests/check_stability.py on the scene (0.4 mm) and on 0.8 mm cells
+  # tests/check_stability.py on the scene (0.4 mm) and refined once (0.2 mm)
   local name=$1 expected=$2 scene=$3 log=$out/$1.log
   shift 3
   python3 tests/check_stability.py --shism "$SHISM" "$scene" "$@" \
     --set "Output/Directory=$out/$name" \
     --iterative --max-energy-error 1e-10 --pair nose --contact-force-fraction 1e-2 \
     --max-contact-changes 1 --expect-verdict "$expected" --second-resolution \
-    "SHISM/Geometry/Cell size=8e-4|SHISM/Geometry/Outer cell size=2e-3|Output/Directory=$out/$name-0.8mm" \
+    "Body rod/Mesh/Global refinement=1|Body plate/Mesh/Global refinement=1|Output/Directory=$out/$name-0.2mm" \
     > "$log" 2>&1
   echo "$name (status $?): $(grep -E '^verdict|CHECK FAILED' "$log" | tr '\n' ' ')"
 }
@@ -90,7 +92,7 @@ for row in $ROWS; do
       done ;;
     ballistic-limit)
       # 5 m/s either side of the ballistic limit, on the block's 0.4 mm
-      # cells and on 0.8 mm cells: tests/check_stability.py asserts every
+      # cells and refined once: tests/check_stability.py asserts every
       # row's checks, the verdict at both meshes and a decision without
       # oscillating contact. Frictionless (prm/stability/shism-near-limit*.prm,
       # V_bl of the 0.4 mm mesh in the scenes), and the block with its

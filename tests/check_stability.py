@@ -59,6 +59,8 @@ def main():
                    help="a pattern the output must contain (repeatable: each must)")
     p.add_argument("--expect-first-output", action="append", default=[],
                    help="a pattern the first resolution's output must contain (repeatable)")
+    p.add_argument("--expect-second-output", action="append", default=[],
+                   help="a pattern the second resolution's output must contain (repeatable)")
     p.add_argument("--expect-stop", help="the run must stop (status 3) with this diagnostic")
     p.add_argument("--second-resolution", metavar="SETS",
                    help="run again with these --set entries (separated by '|'), "
@@ -69,10 +71,12 @@ def main():
     a = p.parse_args()
     if a.second_resolution and a.max_residual_change is None and not a.expect_verdict:
         p.error("--second-resolution needs --max-residual-change or --expect-verdict")
+    if a.expect_second_output and not a.second_resolution:
+        p.error("--expect-second-output needs --second-resolution")
 
     first = check_run(a, a.set, a.expect_first_output)
     if a.second_resolution:
-        second = check_run(a, a.set + a.second_resolution.split("|"))
+        second = check_run(a, a.set + a.second_resolution.split("|"), a.expect_second_output)
         if a.max_residual_change is None:
             return
         change = abs(second - first) / first
@@ -121,7 +125,10 @@ def check_run(a, sets, patterns=()):
             for r in contact:
                 force = float(r["normal_force"])
                 state = force > on if not state else force >= 0.1 * on
-                active.append(state)
+                # (the force's rise to the threshold after first touch is
+                # not a change: the count starts at the first onset)
+                if state or active:
+                    active.append(state)
         else:
             active = [int(r["active"]) > 0 for r in contact]
         changes = sum(x != y for x, y in zip(active, active[1:]))

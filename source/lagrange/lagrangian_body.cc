@@ -202,7 +202,7 @@ namespace shism
                       "cannot resist the deformation of the whole cell); its "
                       "mass, momentum and energy are kept and remapped.");
     prm.declare_entry("Keep void from the boundary",
-                      "false",
+                      "true",
                       Patterns::Bool(),
                       "The remap closes a void below 1e-6 of a cell (the "
                       "fluxes' voids inside a body). true: a void that comes "
@@ -210,9 +210,10 @@ namespace shism
                       "contact surface put back on the rod, away from a "
                       "separating wall) is kept however small; false: a wall "
                       "that separates by less than 1e-6 of a cell per remap "
-                      "never opens (doc/shism.md, twenty-fourth session).");
+                      "never opens, and the separation then depends on the "
+                      "time step (doc/shism.md, twenty-fourth session).");
     prm.declare_entry("Momentum averaging fraction",
-                      "1",
+                      "0.1",
                       Patterns::Double(0., 1.),
                       "phi_a: the remap hands a cell's momentum to its nodes "
                       "with a share 1 - phi / phi_a by the cell's mean "
@@ -221,7 +222,8 @@ namespace shism
                       "change of the cell's velocity elsewhere. 1: every "
                       "cell holding void, in proportion to its void, a "
                       "smoothing per remap that grows with the remap "
-                      "frequency (doc/ale.md); 0.01 keeps it to the slivers.");
+                      "frequency (doc/ale.md); 0.1 keeps it to the slivers "
+                      "(0.01 let a sliver invert at 4000 m/s).");
     std::string closures;
     for (const char *name : mixed_cell_closure_names)
       closures += (closures.empty() ? "" : "|") + std::string(name);

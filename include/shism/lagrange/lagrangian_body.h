@@ -587,9 +587,9 @@ namespace shism
     double              minimum_volume_fraction = 1e-3;
     /// ALE/Momentum averaging fraction: below it a cell hands out its
     /// momentum partly by its mean velocity (remap_to_reference)
-    double              momentum_averaging_fraction = 1.;
+    double              momentum_averaging_fraction = 0.1;
     /// ALE/Keep void from the boundary (CellRemap::keep_void_from_boundary)
-    bool keep_boundary_void = false;
+    bool keep_boundary_void = true;
     /// how a mixed cell shares a volume change (ALE/Mixed-cell closure)
     MixedCellClosure mixed_cell_closure = MixedCellClosure::equal_strain_in_tension;
     /// ALE/Mixed-cell stress = traction-free interface: a mixed cell's
