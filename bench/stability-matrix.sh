@@ -95,7 +95,7 @@ for row in $ROWS; do
       # cells and refined once: tests/check_stability.py asserts every
       # row's checks, the verdict at both meshes and a decision without
       # oscillating contact. Frictionless (prm/stability/shism-near-limit*.prm,
-      # V_bl of the 0.4 mm mesh in the scenes), and the block with its
+      # 5 m/s outside the meshes' limits, doc/stability.md), and the block with its
       # friction (V_BL, 1500 us as its ballistic-limit search).
       for side in below above; do
         expected=$([ $side = below ] && echo stopped || echo perforated)
