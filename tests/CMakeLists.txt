@@ -220,6 +220,25 @@ add_test(NAME ale_elastic_bar_eulerian_conservation
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
   conservation ${CMAKE_SOURCE_DIR}/prm/ale/elastic-bar-eulerian-large.prm --tol 1e-12
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# a heated block beside void: heat becomes no more work than the isentrope
+# to zero pressure gives. Its mixed cells' material expands to zero pressure
+# before void opens (relaxed only to rho0, they made 19 times as much); with
+# a traction-free interface and rho0, the layered closure holds it (void
+# first made 8.4 times as much)
+add_test(NAME ale_heated_block_void
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  heated-block ${CMAKE_SOURCE_DIR}/prm/ale/heated-block-void.prm --body block
+  --density 2703 --sound-speed 5240 --gruneisen 1.97 --energy 1e5 --volume 3.7636e-4 --tol 1e-12
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME ale_heated_block_void_layered
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  heated-block ${CMAKE_SOURCE_DIR}/prm/ale/heated-block-void.prm --body block
+  --density 2703 --sound-speed 5240 --gruneisen 1.97 --energy 1e5 --volume 3.7636e-4 --tol 1e-12
+  --set "Body block/ALE/Mixed-cell relaxation=reference density"
+  --set "Body block/ALE/Mixed-cell stress=traction-free interface"
+  --set "Body block/ALE/Traction-free closure=layered"
+  --set "Output/Directory=output/heated-block-void-layered"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # void and mixed cells: a block advected 100.5 cells through void keeps its
 # mass and momentum, a sharp interface and its shape's centroid
 add_test(NAME ale_block_translation

@@ -298,6 +298,38 @@ def remap_frequency(args):
              "initial kinetic energy")
 
 
+def heated_block(args):
+    """A heated block at rest beside void: the expansion's kinetic energy
+    stays below the work of the Mie-Grueneisen isentrope from the thermal
+    pressure p0 = Gamma0 rho0 e0 down to zero, 1/2 p0^2 / (rho0 c0^2) per
+    volume (the reference is linear in tension, and along the isentrope the
+    energy and with it the pressure fall: the bound is an upper one). The
+    cells the block's faces cut must hold material and void."""
+    sets = [a for kv in (args.set or []) for a in ("--set", kv)]
+    out = run([args.shism] + sets + [args.scene])
+    directory = next((kv.split("=", 1)[1] for kv in args.set or []
+                      if kv.startswith("Output/Directory=")), output_directory(args.scene))
+    with open(directory + "/history.csv") as f:
+        history = list(csv.DictReader(f))
+    errors = {"mass": max(abs(float(r["mass_error"])) for r in history),
+              "energy": summary_value(out, "largest relative energy error")}
+    p0 = args.gruneisen * args.density * args.energy
+    bound = 0.5 * p0 ** 2 / (args.density * args.sound_speed ** 2) * args.volume
+    kinetic = max(float(r["kinetic"]) for r in history)
+    heat = float(history[0]["internal"])
+    m = material_line(out, args.body)
+    print(f"mixed cells {m['mixed']}; largest kinetic energy {kinetic:.1f} J against the "
+          f"isentrope's {bound:.1f} J ({kinetic / heat:.2e} of the heat {heat:.1f} J); "
+          f"mass {errors['mass']:.2e}, energy {errors['energy']:.2e}")
+    if m["mixed"] == 0:
+        fail("no mixed cells: the scene does not exercise the closure")
+    if not errors["mass"] <= args.tol or not errors["energy"] <= args.tol:
+        fail(f"conservation error above {args.tol}")
+    if not kinetic <= bound:
+        fail(f"kinetic energy {kinetic} J > {bound} J: heat became work the expansion "
+             "cannot give")
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--shism", required=True)
@@ -368,8 +400,18 @@ def main():
     q.add_argument("--max-ratio", type=float, required=True)
     q.add_argument("--max-fraction", type=float, required=True)
     q.add_argument("--set", action="append", help="a parameter for both runs, 'path=value'")
+    b = sub.add_parser("heated-block")
+    b.add_argument("scene")
+    b.add_argument("--body", required=True)
+    b.add_argument("--density", type=float, required=True, help="rho0, kg/m^3")
+    b.add_argument("--sound-speed", type=float, required=True, help="c0, m/s")
+    b.add_argument("--gruneisen", type=float, required=True, help="Gamma0")
+    b.add_argument("--energy", type=float, required=True, help="e0, J/kg")
+    b.add_argument("--volume", type=float, required=True, help="of the block, m^3 (per m)")
+    b.add_argument("--tol", type=float, required=True, help="mass and energy, relative")
+    b.add_argument("--set", action="append", help="a parameter, 'path=value'")
     args = p.parse_args()
-    {"conservation": conservation, "translation": translation, "tracking": tracking,
+    {"heated-block": heated_block, "conservation": conservation, "translation": translation, "tracking": tracking,
      "chords": chords, "frames": frames, "decided": decided, "meshes": meshes,
      "remap-frequency": remap_frequency}[args.what](args)
     print("CHECK PASSED")

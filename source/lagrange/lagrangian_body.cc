@@ -263,6 +263,29 @@ namespace shism
                       "w = min(1, (1 - phi) size / gap) of the traction on "
                       "the interface is taken out. 0 takes all of it out at "
                       "any void (include/shism/ale/interface_traction.h).");
+    prm.declare_entry("Mixed-cell relaxation",
+                      "reference density",
+                      Patterns::Selection("reference density|zero pressure"),
+                      "What a mixed cell's compressed material expands to "
+                      "before its void opens (mixed_cell_closure.h): its "
+                      "reference density, or the density at which it has no "
+                      "pressure at its energy (below the reference density "
+                      "for heated material: Mie-Grueneisen keeps Gamma rho0 "
+                      "e at rho0, which then works on the opening void at no "
+                      "cost to the material's volume until its heat is gone; "
+                      "test ale_heated_block_void, doc/ale.md).");
+    prm.declare_entry("Traction-free closure",
+                      "void first",
+                      Patterns::Selection("void first|layered"),
+                      "With Mixed-cell stress = traction-free interface: how "
+                      "its cells share a volume change. void first: as any "
+                      "mixed cell (Mixed-cell closure). layered: a layer of "
+                      "material beside a layer of void, which stretch alike "
+                      "along the interface; the void takes the normal strain "
+                      "first. The material then takes the strain its exerted "
+                      "stress works on (under void first, a cell whose void "
+                      "closes while it spreads along the interface spends its "
+                      "material's energy on the spreading; doc/ale.md).");
     prm.enter_subsection("Material region");
     MaterialRegion<dim>::declare_parameters(prm);
     prm.leave_subsection();
@@ -386,6 +409,8 @@ namespace shism
     mixed_cell_closure          = mixed_cell_closure_from_string(prm.get("Mixed-cell closure"));
     traction_free_interface     = prm.get("Mixed-cell stress") == "traction-free interface";
     traction_free_gap           = prm.get_double("Traction-free gap");
+    relax_to_zero_pressure      = prm.get("Mixed-cell relaxation") == "zero pressure";
+    layered_interface           = prm.get("Traction-free closure") == "layered";
     if (traction_free_gap > 0. && !traction_free_interface)
       throw InputError::for_entry(context.file,
                                   context.section + "/ALE",
@@ -394,6 +419,14 @@ namespace shism
                                   "and 'Mixed-cell stress' is '" +
                                     prm.get("Mixed-cell stress") + "'",
                                   "0, or Mixed-cell stress = traction-free interface");
+    if (layered_interface && !traction_free_interface)
+      throw InputError::for_entry(context.file,
+                                  context.section + "/ALE",
+                                  "Traction-free closure",
+                                  "the layered closure is that of a traction-free "
+                                  "interface, and 'Mixed-cell stress' is '" +
+                                    prm.get("Mixed-cell stress") + "'",
+                                  "void first, or Mixed-cell stress = traction-free interface");
     if (const std::string origin = prm.get("Chord origin"); !origin.empty())
       {
         const auto parts = Utilities::split_string_list(origin, ',');
@@ -993,6 +1026,10 @@ namespace shism
     const unsigned int n_cells           = state.size();
     const double       reference_density = material->reference_density();
     kinematics.dt                        = dt;
+    // the interfaces' normals at the last remap (none before the first)
+    static const std::vector<Tensor<1, dim>> no_gradient;
+    const std::vector<Tensor<1, dim>> &interface_gradient =
+      traction_free_interface && cell_remap ? cell_remap->volume_fraction_gradient() : no_gradient;
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         // Pure void stays void whatever its cell does
@@ -1031,6 +1068,38 @@ namespace shism
                                  Utilities::to_string(state.volume_fraction[c]) :
                                std::string()));
           }
+        // the rates at the middle of the step (a cell without mass, void
+        // or eroded, carries no stress, q or force: it needs none)
+        CellGeometry<dim> gm;
+        if (!empty)
+          {
+            compute_geometry<axisymmetric>(xm, gm);
+            double L[dim][dim] = {};
+            for (unsigned int k = 0; k < n_vertices; ++k)
+              for (unsigned int i = 0; i < dim; ++i)
+                for (unsigned int j = 0; j < dim; ++j)
+                  L[i][j] += v[k][i] * gm.grad[k][j];
+            SymmetricTensor<2, 3> &D = kinematics.rate_of_deformation[c];
+            Tensor<1, 3> &         w = kinematics.spin[c];
+            D = SymmetricTensor<2, 3>();
+            w = Tensor<1, 3>();
+            for (unsigned int i = 0; i < dim; ++i)
+              for (unsigned int j = i; j < dim; ++j)
+                D[i][j] = 0.5 * (L[i][j] + L[j][i]);
+            if constexpr (axisymmetric)
+              {
+                double hoop = 0.;
+                for (unsigned int k = 0; k < n_vertices; ++k)
+                  hoop += gm.hoop[k] * v[k][0];
+                D[2][2] = hoop;
+              }
+            w[2] = 0.5 * (L[1][0] - L[0][1]);
+            if constexpr (dim == 3)
+              {
+                w[0] = 0.5 * (L[2][1] - L[1][2]);
+                w[1] = 0.5 * (L[0][2] - L[2][0]);
+              }
+          }
         if (has_void)
           {
             // how the material and the void share the volume change
@@ -1039,12 +1108,57 @@ namespace shism
             const double failed = failed_history < state.n_history ?
                                     state.history_of(c)[failed_history] :
                                     0.;
+            // (the density the material relaxes to before void opens
+            // matters only where there is void, or will be)
+            const bool   holds_void = phi < 1. || has_failed(failed);
+            const double relaxed_density =
+              holds_void && relax_to_zero_pressure ?
+                material->zero_pressure_density(state.specific_internal_energy[c]) :
+                reference_density;
+            // Layered (ALE/Traction-free closure): a traction-free interface
+            // cell is a layer of material beside a layer of void. Along the
+            // interface both stretch alike, and only the normal strain is
+            // the void's first. So the material takes the strain rates its
+            // exerted stress works on, those along the interface and the
+            // part 1 - share of the normal one that the blend leaves it
+            // (interface_stress), and void first the rest. (Under void
+            // first for the whole change, the pressure works on the
+            // stretching along the interface that its material does not
+            // take: a compressed cell whose void closes along the normal
+            // while it spreads along the interface spends its material's
+            // energy on that work at a steady pressure, to e < 0.)
+            double V_start = state.volume[c], Vm_start = phi * state.volume[c];
+            if (!empty && phi < 1. && c < interface_gradient.size() && layered_interface)
+              if (const double norm = interface_gradient[c].norm(); norm > 0.)
+                {
+                  const SymmetricTensor<2, 3> &D = kinematics.rate_of_deformation[c];
+                  double D_nn = 0.;
+                  for (unsigned int i = 0; i < dim; ++i)
+                    for (unsigned int j = 0; j < dim; ++j)
+                      D_nn += interface_gradient[c][i] * D[i][j] * interface_gradient[c][j];
+                  D_nn /= norm * norm;
+                  const double blend = traction_free_gap / characteristic_length[c];
+                  const double share   = blend > 0. && 1. - phi < blend ? (1. - phi) / blend : 1.;
+                  const double stretch = 1. + dt * (trace(D) - share * D_nn);
+                  if (stretch > 0.)
+                    {
+                      // (a layer of intact material stretched along the
+                      // interface is in tension, and can fracture; failed
+                      // material expands only until its pressure is gone,
+                      // as in the closure, and void opens beyond)
+                      V_start *= stretch;
+                      Vm_start = stretch <= 1. || !has_failed(failed) ?
+                                   Vm_start * stretch :
+                                   std::min(Vm_start * stretch,
+                                            std::max(Vm_start, state.mass[c] / relaxed_density));
+                    }
+                }
             const double material_volume =
-              material_volume_after_step(state.volume[c],
+              material_volume_after_step(V_start,
                                          g.volume,
-                                         phi * state.volume[c],
+                                         Vm_start,
                                          state.mass[c],
-                                         reference_density,
+                                         relaxed_density,
                                          has_failed(failed),
                                          mixed_cell_closure,
                                          trace(state.stress[c]) > 0.);
@@ -1060,43 +1174,13 @@ namespace shism
             state.volume[c]  = g.volume;
             state.density[c] = state.mass[c] / g.volume;
           }
-        // without mass (void, or eroded) a cell carries no stress, q or
-        // force: its rates are not needed
         if (empty)
           continue;
         characteristic_length[c] = g.characteristic_length();
-
-        CellGeometry<dim> gm;
-        compute_geometry<axisymmetric>(xm, gm);
         // the material's share of the cell (its work per mass in the
         // material's energy predictor is that of the mixture's stress)
         kinematics.midpoint_volume[c] =
           has_void ? state.volume_fraction[c] * gm.volume : gm.volume;
-        double L[dim][dim] = {};
-        for (unsigned int k = 0; k < n_vertices; ++k)
-          for (unsigned int i = 0; i < dim; ++i)
-            for (unsigned int j = 0; j < dim; ++j)
-              L[i][j] += v[k][i] * gm.grad[k][j];
-        SymmetricTensor<2, 3> &D = kinematics.rate_of_deformation[c];
-        Tensor<1, 3> &         w = kinematics.spin[c];
-        D = SymmetricTensor<2, 3>();
-        w = Tensor<1, 3>();
-        for (unsigned int i = 0; i < dim; ++i)
-          for (unsigned int j = i; j < dim; ++j)
-            D[i][j] = 0.5 * (L[i][j] + L[j][i]);
-        if constexpr (axisymmetric)
-          {
-            double hoop = 0.;
-            for (unsigned int k = 0; k < n_vertices; ++k)
-              hoop += gm.hoop[k] * v[k][0];
-            D[2][2] = hoop;
-          }
-        w[2] = 0.5 * (L[1][0] - L[0][1]);
-        if constexpr (dim == 3)
-          {
-            w[0] = 0.5 * (L[2][1] - L[1][2]);
-            w[1] = 0.5 * (L[0][2] - L[2][0]);
-          }
       }
   }
 

@@ -90,6 +90,30 @@ namespace shism
   }
 
   double
+  SolidMaterial::zero_pressure_density(const double e) const
+  {
+    // Newton on p(rho, e) = 0 from rho0 with dp/drho ~ c^2 (at p = 0 the
+    // isentropic and the isoenergetic slopes agree): heated material
+    // expands below rho0; cold or cooled material (p(rho0, e) <= 0) is
+    // left at rho0, which it does not pass in expansion
+    if (!(eos->pressure(rho0, e) > 0.))
+      return rho0;
+    double rho = rho0;
+    for (unsigned int i = 0; i < 20; ++i)
+      {
+        const double p  = eos->pressure(rho, e);
+        const double c2 = eos->sound_speed_squared(rho, e);
+        if (!(c2 > 0.))
+          break;
+        const double step = p / c2;
+        rho -= step;
+        if (std::abs(step) < 1e-12 * rho0)
+          break;
+      }
+    return rho > 0. && rho < rho0 ? rho : rho0;
+  }
+
+  double
   SolidMaterial::wave_speed(const double rho, const double e) const
   {
     double c2 = eos->sound_speed_squared(rho, e);

@@ -4,7 +4,7 @@
 # share (a remapped cell), and `shism --material-point`.
 set(MATERIAL_POINT_PRM ${CMAKE_SOURCE_DIR}/prm/material-point)
 
-foreach(name convergence objectivity failed_share)
+foreach(name convergence objectivity failed_share zero_pressure_density)
   add_executable(material_point_${name} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cc)
   target_link_libraries(material_point_${name} shism_lib)
   deal_ii_setup_target(material_point_${name})

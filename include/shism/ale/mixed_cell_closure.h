@@ -54,9 +54,11 @@ namespace shism
    *
    * - compression: the void closes first, the material takes what is left,
    *   Vm = Vm_old + min(0, dV + (V_old - Vm_old));
-   * - expansion: compressed material relaxes first, up to its reference
-   *   density rho_ref (the zero-pressure density of the cold material),
-   *   then void opens: Vm = min(Vm_old + dV, max(Vm_old, M / rho_ref)).
+   * - expansion: compressed material relaxes first, up to rho_ref, the
+   *   density at which it has no pressure at its energy
+   *   (MaterialModel::zero_pressure_density: below the reference density
+   *   for heated material), then void opens:
+   *   Vm = min(Vm_old + dV, max(Vm_old, M / rho_ref)).
    *
    * A cell without void takes the volume change whole (an intact solid can
    * be in tension) unless its material has failed (fractured): then it

@@ -610,6 +610,11 @@ namespace shism
     /// the thickness of a void layer below which that traction is only
     /// partly taken out (ALE/Traction-free gap, m; 0: all of it at any void)
     double traction_free_gap = 0.;
+    /// ALE/Mixed-cell relaxation = zero pressure: a mixed cell's material
+    /// expands to MaterialModel::zero_pressure_density() before void opens
+    bool relax_to_zero_pressure = false;
+    /// ALE/Traction-free closure = layered (compute_kinematics)
+    bool layered_interface = false;
     std::optional<dealii::Point<dim>> chord_origin;
     /// the largest nodal mass at t = 0 (the scale of "light" nodes)
     double              full_node_mass = 0.;

@@ -41,6 +41,19 @@ namespace shism
     virtual double
     reference_density() const = 0;
 
+    /**
+     * The density at which the material has no pressure at the specific
+     * internal energy e: what a mixed cell's material relaxes to before its
+     * void opens (mixed_cell_closure.h). Heated material at the reference
+     * density still has its thermal pressure (Mie-Grueneisen: Gamma rho0 e)
+     * and expands to lose it. By default the reference density.
+     */
+    virtual double
+    zero_pressure_density(const double /*e*/) const
+    {
+      return reference_density();
+    }
+
     /// Names of the per-cell history variables (state.history), for output.
     virtual std::vector<std::string>
     history_names() const

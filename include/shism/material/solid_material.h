@@ -46,6 +46,8 @@ namespace shism
     {
       return rho0;
     }
+    double
+    zero_pressure_density(double e) const override;
     std::vector<std::string>
     history_names() const override;
     std::string
