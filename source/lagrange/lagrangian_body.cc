@@ -1138,20 +1138,13 @@ namespace shism
                       D_nn += interface_gradient[c][i] * D[i][j] * interface_gradient[c][j];
                   D_nn /= norm * norm;
                   const double blend = traction_free_gap / characteristic_length[c];
-                  const double share   = blend > 0. && 1. - phi < blend ? (1. - phi) / blend : 1.;
-                  const double stretch = 1. + dt * (trace(D) - share * D_nn);
-                  if (stretch > 0.)
-                    {
-                      // (a layer of intact material stretched along the
-                      // interface is in tension, and can fracture; failed
-                      // material expands only until its pressure is gone,
-                      // as in the closure, and void opens beyond)
-                      V_start *= stretch;
-                      Vm_start = stretch <= 1. || !has_failed(failed) ?
-                                   Vm_start * stretch :
-                                   std::min(Vm_start * stretch,
-                                            std::max(Vm_start, state.mass[c] / relaxed_density));
-                    }
+                  const double share = blend > 0. && 1. - phi < blend ? (1. - phi) / blend : 1.;
+                  stretch_layers(V_start,
+                                 Vm_start,
+                                 1. + dt * (trace(D) - share * D_nn),
+                                 state.mass[c],
+                                 relaxed_density,
+                                 has_failed(failed));
                 }
             const double material_volume =
               material_volume_after_step(V_start,

@@ -10,6 +10,9 @@
 //   tension); a full failed cell expands like a mixed one;
 // With equal strain in tension, intact material in tension takes its
 // share of a compression.
+// The layered closure's first stage (stretch_layers): cell and material
+// stretch alike along the interface; stretched failed material only up to
+// its relaxed density.
 
 #include <shism/ale/mixed_cell_closure.h>
 
@@ -52,5 +55,22 @@ main()
         material_volume_after_step(1., 1.2, 0.5, M, rho, false, equal, true), 0.5, tol);
   check("equal strain: failed material in tension compressed by 0.1: void first",
         material_volume_after_step(1., 0.9, 0.5, M, rho, true, equal, true), 0.5, tol);
+  // layered: V = 1, Vm = 0.5, M = 1, relaxed density 1.6 (Vm up to 0.625)
+  auto layered = [&](const double stretch, const bool failed, double &V, double &Vm) {
+    V  = 1.;
+    Vm = 0.5;
+    stretch_layers(V, Vm, stretch, M, 1.6, failed);
+  };
+  double V, Vm;
+  layered(0.9, false, V, Vm);
+  check("layered, squeezed by 10 % along the interface: the cell", V, 0.9, tol);
+  check("  and the material alike", Vm, 0.45, tol);
+  layered(1.2, false, V, Vm);
+  check("layered, stretched by 20 %: intact material alike (into tension)", Vm, 0.6, tol);
+  layered(1.5, true, V, Vm);
+  check("layered, stretched by 50 %: failed material up to M / rho_relaxed", Vm, 0.625, tol);
+  check("  and the cell alike", V, 1.5, tol);
+  layered(0.9, true, V, Vm);
+  check("layered, squeezed: failed material alike", Vm, 0.45, tol);
   return unit_check::exit_status();
 }
