@@ -9,14 +9,10 @@
 // mixing took the strength out of the cells around the nose within a few
 // steps, and the plate let the rod go.)
 
-#include <deal.II/base/parameter_handler.h>
-
 #include "../unit_check.h"
-
-#include <shism/material/material_model.h>
+#include "plate_material.h"
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 using namespace shism;
@@ -25,32 +21,7 @@ using unit_check::check;
 int
 main()
 {
-  dealii::ParameterHandler prm;
-  MaterialRegistry::declare_parameters(prm, "Model", "solid", "");
-  std::istringstream in(R"(
-set Model = solid
-subsection Solid
-  set Density           = 2703
-  set Equation of state = mie gruneisen
-  set Strength          = j2
-  set Fracture          = pressure cutoff
-  subsection Mie gruneisen
-    set Bulk sound speed      = 5240
-    set Hugoniot slope        = 1.40
-    set Gruneisen coefficient = 1.97
-  end
-  subsection J2
-    set Shear modulus = 27.6e9
-    set Hardening     = perfect
-    set Yield stress  = 0.29e9
-  end
-  subsection Pressure cutoff
-    set Fracture pressure = 1.1e9
-  end
-end
-)");
-  prm.parse_input(in, "failed_share", "", true);
-  const auto   model = MaterialRegistry::create(prm, "Model", {"failed_share", ""});
+  const auto   model = plate_material("failed_share");
   const auto   names = model->history_names();
   unsigned int failed = 0;
   while (failed < names.size() && names[failed] != "failed")

@@ -1,20 +1,17 @@
 // MaterialModel::zero_pressure_density(e), the density a mixed cell's
 // material relaxes to before its void opens (ALE/Mixed-cell relaxation =
 // zero pressure), for the Forrestal plate's 6061-T6 (prm/forrestal/
-// common.prm's block: Mie-Grueneisen, J2). In expansion the reference is
+// common.prm's block: Mie-Grueneisen, J2, tests/material_point/plate_material.h). In expansion the reference is
 // linear, p = rho0 c0^2 eta + Gamma0 rho0 e with eta = 1 - rho0 / rho, so
 // p = 0 at rho = rho0 / (1 + Gamma0 e / c0^2) exactly; cold or cooled
 // material (e <= 0) stays at rho0.
 
-#include <deal.II/base/parameter_handler.h>
-
 #include "../unit_check.h"
+#include "plate_material.h"
 
-#include <shism/material/material_model.h>
 #include <shism/material/mie_gruneisen.h>
 
 #include <cmath>
-#include <sstream>
 #include <string>
 
 using namespace shism;
@@ -23,28 +20,7 @@ using unit_check::check;
 int
 main()
 {
-  dealii::ParameterHandler prm;
-  MaterialRegistry::declare_parameters(prm, "Model", "solid", "");
-  std::istringstream in(R"(
-set Model = solid
-subsection Solid
-  set Density           = 2703
-  set Equation of state = mie gruneisen
-  set Strength          = j2
-  subsection Mie gruneisen
-    set Bulk sound speed      = 5240
-    set Hugoniot slope        = 1.40
-    set Gruneisen coefficient = 1.97
-  end
-  subsection J2
-    set Shear modulus = 27.6e9
-    set Hardening     = perfect
-    set Yield stress  = 0.29e9
-  end
-end
-)");
-  prm.parse_input(in, "zero_pressure_density", "", true);
-  const auto   model = MaterialRegistry::create(prm, "Model", {"zero_pressure_density", ""});
+  const auto   model = plate_material("zero_pressure_density");
   const double rho0 = 2703., c0 = 5240., gamma0 = 1.97;
   MieGruneisen eos(c0, 1.40, gamma0);
   eos.set_reference_density(rho0);
