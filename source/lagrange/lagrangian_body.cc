@@ -411,22 +411,27 @@ namespace shism
     traction_free_gap           = prm.get_double("Traction-free gap");
     relax_to_zero_pressure      = prm.get("Mixed-cell relaxation") == "zero pressure";
     layered_interface           = prm.get("Traction-free closure") == "layered";
-    if (traction_free_gap > 0. && !traction_free_interface)
-      throw InputError::for_entry(context.file,
-                                  context.section + "/ALE",
-                                  "Traction-free gap",
-                                  "a gap only phases the traction-free interface in, "
-                                  "and 'Mixed-cell stress' is '" +
-                                    prm.get("Mixed-cell stress") + "'",
-                                  "0, or Mixed-cell stress = traction-free interface");
-    if (layered_interface && !traction_free_interface)
-      throw InputError::for_entry(context.file,
-                                  context.section + "/ALE",
-                                  "Traction-free closure",
-                                  "the layered closure is that of a traction-free "
-                                  "interface, and 'Mixed-cell stress' is '" +
-                                    prm.get("Mixed-cell stress") + "'",
-                                  "void first, or Mixed-cell stress = traction-free interface");
+    // entries that only a traction-free interface gives a meaning to
+    auto require_traction_free = [&](const bool        set,
+                                     const std::string &entry,
+                                     const std::string &what,
+                                     const std::string &otherwise) {
+      if (set && !traction_free_interface)
+        throw InputError::for_entry(context.file,
+                                    context.section + "/ALE",
+                                    entry,
+                                    what + ", and 'Mixed-cell stress' is '" +
+                                      prm.get("Mixed-cell stress") + "'",
+                                    otherwise + ", or Mixed-cell stress = traction-free interface");
+    };
+    require_traction_free(traction_free_gap > 0.,
+                          "Traction-free gap",
+                          "a gap only phases the traction-free interface in",
+                          "0");
+    require_traction_free(layered_interface,
+                          "Traction-free closure",
+                          "the layered closure is that of a traction-free interface",
+                          "void first");
     if (const std::string origin = prm.get("Chord origin"); !origin.empty())
       {
         const auto parts = Utilities::split_string_list(origin, ',');
@@ -521,6 +526,14 @@ namespace shism
       return q1::min_scaled_jacobian_2d(corners);
     else
       return q1::min_scaled_jacobian_3d(corners);
+  }
+
+  template <int dim>
+  const std::vector<Tensor<1, dim>> &
+  LagrangianBody<dim>::interface_normals() const
+  {
+    static const std::vector<Tensor<1, dim>> none;
+    return traction_free_interface && cell_remap ? cell_remap->volume_fraction_gradient() : none;
   }
 
   template <int dim>
@@ -1026,10 +1039,7 @@ namespace shism
     const unsigned int n_cells           = state.size();
     const double       reference_density = material->reference_density();
     kinematics.dt                        = dt;
-    // the interfaces' normals at the last remap (none before the first)
-    static const std::vector<Tensor<1, dim>> no_gradient;
-    const std::vector<Tensor<1, dim>> &interface_gradient =
-      traction_free_interface && cell_remap ? cell_remap->volume_fraction_gradient() : no_gradient;
+    const std::vector<Tensor<1, dim>> &interface_gradient = interface_normals();
     for (unsigned int c = 0; c < n_cells; ++c)
       {
         // Pure void stays void whatever its cell does
@@ -1137,8 +1147,8 @@ namespace shism
                     for (unsigned int j = 0; j < dim; ++j)
                       D_nn += interface_gradient[c][i] * D[i][j] * interface_gradient[c][j];
                   D_nn /= norm * norm;
-                  const double blend = traction_free_gap / characteristic_length[c];
-                  const double share = blend > 0. && 1. - phi < blend ? (1. - phi) / blend : 1.;
+                  const double share =
+                    traction_free_share(phi, traction_free_gap / characteristic_length[c]);
                   stretch_layers(V_start,
                                  Vm_start,
                                  1. + dt * (trace(D) - share * D_nn),
@@ -1213,9 +1223,7 @@ namespace shism
     const unsigned int n_cells = state.size();
     // (empty before the first remap: every mixed cell exerts its mixture
     // stress)
-    static const std::vector<Tensor<1, dim>> no_gradient;
-    const std::vector<Tensor<1, dim>> &interface_gradient =
-      traction_free_interface && cell_remap ? cell_remap->volume_fraction_gradient() : no_gradient;
+    const std::vector<Tensor<1, dim>> &interface_gradient = interface_normals();
     force                      = 0.;
     double *     f             = force.begin();
     double       dt_min        = 1e300;

@@ -42,6 +42,18 @@ namespace shism
   }
 
   /**
+   * The share w = min(1, (1 - phi) / blend) of the traction on a mixed
+   * cell's interface that is taken out (1 where blend <= 0): what
+   * interface_stress() exerts, and what the layered closure leaves the
+   * void to take of the normal strain.
+   */
+  inline double
+  traction_free_share(const double phi, const double blend)
+  {
+    return blend > 0. && 1. - phi < blend ? (1. - phi) / blend : 1.;
+  }
+
+  /**
    * The traction-free stress phased in over the last `blend` of void: the
    * share w = min(1, (1 - phi) / blend) of the traction on the interface
    * is taken out, s + w (P s P - s), so that a cell whose last void closes
@@ -58,8 +70,9 @@ namespace shism
                    const double                         blend)
   {
     const dealii::SymmetricTensor<2, 3> free = traction_free_stress<dim>(s, n);
-    if (!(blend > 0.) || 1. - phi >= blend)
+    const double                        w    = traction_free_share(phi, blend);
+    if (w == 1.)
       return free;
-    return s + ((1. - phi) / blend) * (free - s);
+    return s + w * (free - s);
   }
 } // namespace shism

@@ -420,6 +420,12 @@ namespace shism
     void
     gather(unsigned int c, const VectorType &vec, double (&out)[n_vertices][dim]) const;
 
+    /// The normals of the mixed cells' interfaces at the last remap (the
+    /// gradients of phi) where the mixed-cell stress is traction-free;
+    /// empty otherwise and before the first remap.
+    const std::vector<Tensor<1, dim>> &
+    interface_normals() const;
+
     /// The smallest scaled corner Jacobian of cell c with its nodes at x.
     double
     scaled_jacobian(unsigned int c, const VectorType &x) const;
