@@ -1,17 +1,18 @@
 """Read the deal.II VTU files shism writes (zlib-compressed, base64
-binary): points, quad cells and point/cell fields as numpy arrays."""
+binary): points, quad cells and point/cell fields, as flat Python arrays
+(read_flat, no numpy: the tests use it) or numpy arrays (read)."""
+import array
 import base64
 import re
 import struct
 import zlib
 
-import numpy as np
+# VTK type: array typecode (standard sizes)
+_TYPES = {"Float32": "f", "Float64": "d", "Int32": "i", "UInt8": "B", "Int64": "q",
+          "UInt32": "I"}
 
-_TYPES = {"Float32": np.float32, "Float64": np.float64, "Int32": np.int32,
-          "UInt8": np.uint8, "Int64": np.int64, "UInt32": np.uint32}
 
-
-def _decode(text, dtype):
+def _decode(text, typecode):
     text = text.strip()
     # header: [blocks, block size, last block size, compressed sizes...]
     first = base64.b64decode(text[:24])
@@ -24,20 +25,28 @@ def _decode(text, dtype):
     for s in sizes:
         out += zlib.decompress(data[pos:pos + s])
         pos += s
-    return np.frombuffer(out, dtype=dtype)
+    return array.array(typecode, out)
+
+
+def read_flat(path):
+    """{name: (flat array, components)} for every DataArray ('points' for
+    the points' coordinates)."""
+    text = open(path).read()
+    arrays = {}
+    for m in re.finditer(r'<DataArray type="(\w+)"(?: Name="(\w+)")?(?: NumberOfComponents="(\d+)")?'
+                         r'[^>]*format="binary">(.*?)</DataArray>', text, re.S):
+        vtk_type, name, comps, body = m.groups()
+        arrays[name or "points"] = (_decode(body, _TYPES[vtk_type]), int(comps or 1))
+    return arrays
 
 
 def read(path):
     """{'points': (n, 3), 'cells': (m, 4) point indices in VTK quad order,
     name: array} for every DataArray."""
-    text = open(path).read()
+    import numpy as np
     arrays = {}
-    for m in re.finditer(r'<DataArray type="(\w+)"(?: Name="(\w+)")?(?: NumberOfComponents="(\d+)")?'
-                         r'[^>]*format="binary">(.*?)</DataArray>', text, re.S):
-        dtype, name, comps, body = m.groups()
-        a = _decode(body, _TYPES[dtype])
-        if comps:
-            a = a.reshape(-1, int(comps))
-        arrays[name or "points"] = a
+    for name, (flat, comps) in read_flat(path).items():
+        a = np.asarray(flat)
+        arrays[name] = a.reshape(-1, comps) if comps > 1 else a
     arrays["cells"] = arrays["connectivity"].reshape(-1, 4)
     return arrays

@@ -386,6 +386,30 @@ add_test(NAME ale_taylor_bar_eulerian_void_first
   --set "Output/Directory=output/ale/taylor-bar-eulerian-void-first"
   --expect 0.007225 0.021425 --tol 0.03
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The traction-free interface with the layered closure, whose material
+# takes the rate of deformation its exerted stress works on: the chords at
+# 0.2 mm within 1 % (-0.47 % and -0.13 %; -0.80 % and -1.07 % when the
+# material took the full rate), and at 0.4 mm the plate-like bound: the
+# internal energy at least the plastic work Y ep + H ep^2 / 2 of the strain
+# field (229.2 J against 223.2 J; with the full rate 233.5 J against
+# 280.4 J, plastic flow without work; doc/ale.md)
+add_test(NAME ale_taylor_bar_eulerian_traction_free
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  chords ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian.prm --body rod
+  --set "Body rod/ALE/Mixed-cell stress=traction-free interface"
+  --set "Body rod/ALE/Traction-free closure=layered"
+  --set "Output/Directory=output/ale/taylor-bar-eulerian-traction-free"
+  --expect 0.007225 0.021425 --tol 0.01
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+add_test(NAME ale_taylor_bar_eulerian_traction_free_plastic_work
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_ale.py --shism $<TARGET_FILE:shism>
+  plastic-work ${CMAKE_SOURCE_DIR}/prm/ale/taylor-bar-eulerian-coarse.prm --body rod
+  --yield-stress 400e6 --hardening 100e6
+  --set "Body rod/ALE/Mixed-cell stress=traction-free interface"
+  --set "Body rod/ALE/Traction-free closure=layered"
+  --set "Output/Directory=output/ale/taylor-bar-eulerian-traction-free-work"
+  --set "Output/Write fields=true" --set "Output/Field output interval=80e-6"
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 
 # The stability matrix (doc/stability.md; ctest -L stability): scenes that
 # push an operator to its limits. Every row asserts (check_stability.py):

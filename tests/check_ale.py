@@ -10,6 +10,8 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from check import fail, output_directory, run, summary_value  # noqa: E402
 from shism_summary import penetrator_verdict, residual_velocity  # noqa: E402
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "bench"))
+from vtu_reader import read_flat  # noqa: E402
 
 
 def momentum_drift(history, axis):
@@ -330,6 +332,56 @@ def heated_block(args):
              "cannot give")
 
 
+def plastic_work(args):
+    """A body of linearly hardening J2 material (yield stress Y, modulus H)
+    on an ALE mesh: at the end its internal energy sum m e is at least
+    the work its plastic strain field cost, sum phi V (Y ep + H ep^2 / 2)
+    (the dissipation of radial return; elastic, compression and q energy
+    only add to e, and the remap's averaging of ep only lowers the
+    quadratic term). Plastic flow without work (a material driven by a
+    strain rate its exerted stress does not work on) fails it."""
+    sets = [a for kv in (args.set or []) for a in ("--set", kv)]
+    out = run([args.shism] + sets + [args.scene])
+    directory = next((kv.split("=", 1)[1] for kv in args.set or []
+                      if kv.startswith("Output/Directory=")), output_directory(args.scene))
+    with open(directory + "/used_parameters.prm") as f:
+        axisymmetric = re.search(r"set Geometry\s*=\s*axisymmetric", f.read()) is not None
+    last = sorted(n for n in os.listdir(directory)
+                  if n.startswith(args.body + "_") and n.endswith(".0.vtu"))
+    if not last:
+        fail(f"no field output of {args.body} in {directory}")
+    fields = read_flat(os.path.join(directory, last[-1]))
+    points, dim = fields["points"]
+    cells = fields["connectivity"][0]
+    phi, rho, e, ep = (fields[n][0] for n in ("volume_fraction", "density",
+                                               "specific_internal_energy", "plastic_strain"))
+    energy = work = 0.
+    least_e = float("inf")
+    for c in range(len(cells) // 4):
+        k = cells[4 * c:4 * c + 4]
+        x = [points[dim * i] for i in k]
+        y = [points[dim * i + 1] for i in k]
+        volume = 0.5 * abs((x[0] - x[2]) * (y[1] - y[3]) - (x[1] - x[3]) * (y[0] - y[2]))
+        if axisymmetric:
+            volume *= 2. * 3.141592653589793 * sum(x) / 4.
+        first = k[0]
+        if not phi[first] > 0.:
+            continue
+        energy += phi[first] * volume * rho[first] * e[first]
+        work += phi[first] * volume * (args.yield_stress * ep[first] +
+                                       0.5 * args.hardening * ep[first] ** 2)
+        least_e = min(least_e, e[first])
+    m = material_line(out, args.body)
+    print(f"{last[-1]}: internal energy {energy:.2f} J, plastic work {work:.2f} J; "
+          f"smallest e {least_e:.3g} J/kg; mixed cells {m['mixed']}")
+    if m["mixed"] == 0:
+        fail("no mixed cells: the scene does not exercise the mixed-cell closure")
+    if not work > 0.:
+        fail("no plastic flow: the scene does not exercise the bound")
+    if not energy >= work:
+        fail(f"plastic work {work} J > internal energy {energy} J: plastic flow without work")
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("--shism", required=True)
@@ -410,8 +462,15 @@ def main():
     b.add_argument("--volume", type=float, required=True, help="of the block, m^3 (per m)")
     b.add_argument("--tol", type=float, required=True, help="mass and energy, relative")
     b.add_argument("--set", action="append", help="a parameter, 'path=value'")
+    w = sub.add_parser("plastic-work")
+    w.add_argument("scene")
+    w.add_argument("--body", required=True)
+    w.add_argument("--yield-stress", type=float, required=True, help="Y, Pa")
+    w.add_argument("--hardening", type=float, required=True, help="H, Pa")
+    w.add_argument("--set", action="append", help="a parameter, 'path=value'")
     args = p.parse_args()
-    {"heated-block": heated_block, "conservation": conservation, "translation": translation, "tracking": tracking,
+    {"heated-block": heated_block, "plastic-work": plastic_work, "conservation": conservation,
+     "translation": translation, "tracking": tracking,
      "chords": chords, "frames": frames, "decided": decided, "meshes": meshes,
      "remap-frequency": remap_frequency}[args.what](args)
     print("CHECK PASSED")

@@ -281,11 +281,13 @@ namespace shism
                       "its cells share a volume change. void first: as any "
                       "mixed cell (Mixed-cell closure). layered: a layer of "
                       "material beside a layer of void, which stretch alike "
-                      "along the interface; the void takes the normal strain "
-                      "first. The material then takes the strain its exerted "
-                      "stress works on (under void first, a cell whose void "
-                      "closes while it spreads along the interface spends its "
-                      "material's energy on the spreading; doc/ale.md).");
+                      "along the interface; the void takes the normal and "
+                      "shear strain rates first. The material then takes the "
+                      "rate of deformation its exerted stress works on, in "
+                      "its volume, deviator and energy (under void first, a "
+                      "cell whose void closes while it spreads along the "
+                      "interface spends its material's energy on the "
+                      "spreading; doc/ale.md).");
     prm.enter_subsection("Material region");
     MaterialRegion<dim>::declare_parameters(prm);
     prm.leave_subsection();
@@ -1127,31 +1129,30 @@ namespace shism
                 reference_density;
             // Layered (ALE/Traction-free closure): a traction-free interface
             // cell is a layer of material beside a layer of void. Along the
-            // interface both stretch alike, and only the normal strain is
-            // the void's first. So the material takes the strain rates its
-            // exerted stress works on, those along the interface and the
-            // part 1 - share of the normal one that the blend leaves it
-            // (interface_stress), and void first the rest. (Under void
-            // first for the whole change, the pressure works on the
-            // stretching along the interface that its material does not
-            // take: a compressed cell whose void closes along the normal
-            // while it spreads along the interface spends its material's
-            // energy on that work at a steady pressure, to e < 0.)
+            // interface both stretch alike, and the normal and shear strain
+            // rates are the void's. So the material takes the rate of
+            // deformation its exerted stress s + w (P s P - s)
+            // (interface_stress) works on, D + w (P D P - D), since
+            // s : (P D P) = (P s P) : D: its volume change, deviator,
+            // energy predictor and q take that rate, and what it stores and
+            // dissipates is the work its corner forces do; void first takes
+            // the rest of the cell's volume change. (Under void first for
+            // the whole change, the pressure worked on a spreading along the
+            // interface that the material did not take, to e < 0; with the
+            // full D, the closing void's normal and shear rates drove a
+            // deviator that exerts nothing, and the plate flowed
+            // plastically at no cost: doc/ale.md.)
             double V_start = state.volume[c], Vm_start = phi * state.volume[c];
             if (!empty && phi < 1. && c < interface_gradient.size() && layered_interface)
               if (const double norm = interface_gradient[c].norm(); norm > 0.)
                 {
-                  const SymmetricTensor<2, 3> &D = kinematics.rate_of_deformation[c];
-                  double D_nn = 0.;
-                  for (unsigned int i = 0; i < dim; ++i)
-                    for (unsigned int j = 0; j < dim; ++j)
-                      D_nn += interface_gradient[c][i] * D[i][j] * interface_gradient[c][j];
-                  D_nn /= norm * norm;
-                  const double share =
+                  SymmetricTensor<2, 3> &D     = kinematics.rate_of_deformation[c];
+                  const double           share =
                     traction_free_share(phi, traction_free_gap / characteristic_length[c]);
+                  D += share * (traction_free_stress<dim>(D, interface_gradient[c] / norm) - D);
                   stretch_layers(V_start,
                                  Vm_start,
-                                 1. + dt * (trace(D) - share * D_nn),
+                                 1. + dt * trace(D),
                                  state.mass[c],
                                  relaxed_density,
                                  has_failed(failed));
