@@ -300,6 +300,16 @@ def remap_frequency(args):
              "initial kinetic energy")
 
 
+def run_with_settings(args):
+    """Runs args.scene with each --set of args.set: the output and the
+    output directory (a set Output/Directory, else the scene's)."""
+    sets = [a for kv in (args.set or []) for a in ("--set", kv)]
+    out = run([args.shism] + sets + [args.scene])
+    directory = next((kv.split("=", 1)[1] for kv in args.set or []
+                      if kv.startswith("Output/Directory=")), output_directory(args.scene))
+    return out, directory
+
+
 def heated_block(args):
     """A heated block at rest beside void: the expansion's kinetic energy
     stays below the work of the Mie-Grueneisen isentrope from the thermal
@@ -307,10 +317,7 @@ def heated_block(args):
     volume (the reference is linear in tension, and along the isentrope the
     energy and with it the pressure fall: the bound is an upper one). The
     cells the block's faces cut must hold material and void."""
-    sets = [a for kv in (args.set or []) for a in ("--set", kv)]
-    out = run([args.shism] + sets + [args.scene])
-    directory = next((kv.split("=", 1)[1] for kv in args.set or []
-                      if kv.startswith("Output/Directory=")), output_directory(args.scene))
+    out, directory = run_with_settings(args)
     with open(directory + "/history.csv") as f:
         history = list(csv.DictReader(f))
     errors = {"mass": max(abs(float(r["mass_error"])) for r in history),
@@ -340,10 +347,7 @@ def plastic_work(args):
     only add to e, and the remap's averaging of ep only lowers the
     quadratic term). Plastic flow without work (a material driven by a
     strain rate its exerted stress does not work on) fails it."""
-    sets = [a for kv in (args.set or []) for a in ("--set", kv)]
-    out = run([args.shism] + sets + [args.scene])
-    directory = next((kv.split("=", 1)[1] for kv in args.set or []
-                      if kv.startswith("Output/Directory=")), output_directory(args.scene))
+    out, directory = run_with_settings(args)
     with open(directory + "/used_parameters.prm") as f:
         axisymmetric = re.search(r"set Geometry\s*=\s*axisymmetric", f.read()) is not None
     last = sorted(n for n in os.listdir(directory)
