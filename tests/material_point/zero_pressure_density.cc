@@ -1,8 +1,9 @@
 // MaterialModel::zero_pressure_density(e), the density a mixed cell's
 // material relaxes to before its void opens (ALE/Mixed-cell relaxation =
 // zero pressure), for the Forrestal plate's 6061-T6 (prm/forrestal/
-// common.prm's block: Mie-Grueneisen, J2, tests/material_point/plate_material.h). In expansion the reference is
-// linear, p = rho0 c0^2 eta + Gamma0 rho0 e with eta = 1 - rho0 / rho, so
+// common.prm's block: Mie-Grueneisen, J2; plate_material.h). In expansion
+// the reference is linear, p = rho0 c0^2 eta + Gamma0 rho0 e with
+// eta = 1 - rho0 / rho, so
 // p = 0 at rho = rho0 / (1 + Gamma0 e / c0^2) exactly; cold or cooled
 // material (e <= 0) stays at rho0.
 

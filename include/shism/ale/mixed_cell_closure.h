@@ -71,30 +71,6 @@ namespace shism
    * material in tension (in_tension) takes its share of a compression,
    * Vm = Vm_old V_new / V_old.
    */
-  /**
-   * The first stage of the layered closure of a traction-free interface
-   * cell (ALE/Traction-free closure = layered): material and void are
-   * layers that stretch alike along the interface, by the factor
-   * `stretch` = 1 + dt (tr D - w D_nn) (w the share of the normal traction
-   * taken out). Cell and material volume, V and Vm, take it; stretched,
-   * failed material expands only up to M / rho_relaxed (its zero
-   * pressure), and void opens beyond. The cell's remaining change, along
-   * the normal, is then material_volume_after_step()'s, from these.
-   */
-  inline void
-  stretch_layers(double &     V,
-                 double &     Vm,
-                 const double stretch,
-                 const double M,
-                 const double rho_relaxed,
-                 const bool   failed)
-  {
-    if (!(stretch > 0.))
-      return;
-    V *= stretch;
-    Vm = stretch <= 1. || !failed ? Vm * stretch : std::min(Vm * stretch, std::max(Vm, M / rho_relaxed));
-  }
-
   inline double
   material_volume_after_step(const double           V_old,
                              const double           V_new,
@@ -115,5 +91,31 @@ namespace shism
     double Vm = dV < 0. ? Vm_old + std::min(0., dV + std::max(void_old, 0.)) :
                           std::min(Vm_old + dV, std::max(Vm_old, M / rho_ref));
     return std::clamp(Vm, 0., V_new);
+  }
+
+  /**
+   * The first stage of the layered closure of a traction-free interface
+   * cell (ALE/Traction-free closure = layered): material and void are
+   * layers that stretch alike along the interface, by the factor
+   * `stretch` = 1 + dt tr(D + w (P D P - D)) = 1 + dt (tr D - w D_nn), the
+   * trace of the material's rate (w the share of the interface's traction
+   * taken out). Cell and material volume, V and Vm, take it; stretched,
+   * failed material expands only up to M / rho_relaxed (its zero
+   * pressure), and void opens beyond. The cell's remaining change, along
+   * the normal, is then material_volume_after_step()'s, from these.
+   */
+  inline void
+  stretch_layers(double &     V,
+                 double &     Vm,
+                 const double stretch,
+                 const double M,
+                 const double rho_relaxed,
+                 const bool   failed)
+  {
+    if (!(stretch > 0.))
+      return;
+    V *= stretch;
+    Vm = stretch <= 1. || !failed ? Vm * stretch :
+                                    std::min(Vm * stretch, std::max(Vm, M / rho_relaxed));
   }
 } // namespace shism
